@@ -46,6 +46,7 @@
 //! it allocates nothing while stepping.
 
 mod etd;
+pub mod stiff;
 pub mod phi;
 
 pub use etd::{Integrator, Modal};
