@@ -4,10 +4,9 @@
 use flexgear::model::Params;
 use flexgear::simulation::Simulation;
 
-#[path = "common/counting_allocator.rs"]
-mod counting_allocator;
+use fmi2_testing::counting_allocator::allocations;
 
-use counting_allocator::allocations;
+fmi2_testing::install_counting_allocator!();
 
 #[test]
 fn stepping_and_outputs_allocate_nothing() {

@@ -1,9 +1,8 @@
 //! Running cargo as a subprocess: the workspace layout and the release cdylib
 //! of one FMU package.
 //!
-//! Each FMU is built by its own `cargo build -p <package>` so cargo resolves
-//! that package's features alone (building two FMU packages in one invocation
-//! would unify the features of their shared dependencies).
+//! Each FMU is built by its own `cargo build -p <package>`, so each shared
+//! object holds its own package and dependencies only.
 
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -57,17 +56,11 @@ pub enum Profile {
     Dev,
 }
 
-/// Builds `package`'s library with `features` (comma-separated, may be empty)
-/// and returns the path of its shared object (`lib<lib_name>.so`), read from
+/// Builds `package`'s library and returns the path of its shared object (`lib<lib_name>.so`), read from
 /// cargo's artifact messages.
-pub fn build_cdylib(
-    package: &str,
-    lib_name: &str,
-    features: &str,
-    profile: Profile,
-) -> Result<PathBuf, String> {
+pub fn build_cdylib(package: &str, lib_name: &str, profile: Profile) -> Result<PathBuf, String> {
     let mut command = cargo();
-    command.args(["build", "--lib", "-p", package, "--features", features]);
+    command.args(["build", "--lib", "-p", package]);
     if profile == Profile::Release {
         command.arg("--release");
     }

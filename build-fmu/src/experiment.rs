@@ -4,7 +4,7 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use flexgear::fmi2::model_description::format_real;
+use fmi2_describe::model_description::format_real;
 
 use crate::importer::{Fmu, VariableType};
 use crate::registry::{Measure, Summary};

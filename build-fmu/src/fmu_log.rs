@@ -4,8 +4,8 @@
 //! FMU sends through its `logger` callback; this prints them, so a refused
 //! call or a failed step shows the FMU's reason next to build-fmu's error.
 
-use flexgear::fmi2::log_capture::LogRecord;
-use flexgear::fmi2::types::fmi2Status;
+use fmi2_export::types::fmi2Status;
+use fmi2_testing::log_capture::LogRecord;
 
 /// One stderr line per record: `build-fmu: FMU <instance> <status> [<category>]: <message>`.
 pub fn print(records: &[LogRecord]) {

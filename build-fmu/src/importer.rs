@@ -8,24 +8,22 @@
 //! needs libclang, and a fresh machine (Rust toolchain and python3 only) has
 //! none, so `cargo run -p build-fmu` would not build there. This is only the
 //! part of an importer the smoke run needs (the description fields it reads,
-//! the eight functions it calls), on `zip`, `quick-xml` and `libloading`;
+//! the eight functions it calls), on `zip`, `fmi-schema` and `libloading`;
 //! the `fmi` crate stays the independent importer of the tests, which check
 //! that both record the same run.
 
 use std::ffi::{c_int, CString};
 use std::fs::File;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
+use fmi_schema::fmi2::{Fmi2ModelDescription, ScalarVariableElement};
 use libloading::Library;
-use quick_xml::events::{BytesStart, Event};
-use quick_xml::Reader;
 
-use flexgear::fmi2::log_capture::{LogCapture, LogRecord};
-use flexgear::fmi2::types::{
+use fmi2_export::types::{
     fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2Real, fmi2Status, fmi2String,
     fmi2ValueReference, FMI2_FALSE, FMI2_TRUE,
 };
+use fmi2_testing::log_capture::{LogCapture, LogRecord};
 
 /// The type element of a `ScalarVariable` (FMI 2.0.4 §2.2.7).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,160 +68,43 @@ impl ModelDescription {
     }
 }
 
-/// The attribute `name` of `element`, normalized (XML 1.0 §3.3.3).
-fn attribute(element: &BytesStart, name: &str) -> Result<Option<String>, String> {
-    let tag = String::from_utf8_lossy(element.name().as_ref()).into_owned();
-    let Some(attribute) = element
-        .try_get_attribute(name)
-        .map_err(|e| format!("<{tag}>: {e}"))?
-    else {
-        return Ok(None);
-    };
-    let value = attribute
-        .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-        .map_err(|e| format!("<{tag} {name}>: {e}"))?;
-    Ok(Some(value.into_owned()))
-}
-
-fn required(element: &BytesStart, name: &str) -> Result<String, String> {
-    attribute(element, name)?.ok_or_else(|| {
-        let tag = String::from_utf8_lossy(element.name().as_ref()).into_owned();
-        format!("<{tag}> has no `{name}` attribute")
-    })
-}
-
-fn real(element: &BytesStart, name: &str) -> Result<Option<f64>, String> {
-    attribute(element, name)?
-        .map(|text| {
-            text.trim()
-                .parse()
-                .map_err(|_| format!("<DefaultExperiment {name}=\"{text}\"> is not a number"))
-        })
-        .transpose()
-}
-
-/// Parses what [`ModelDescription`] holds from the text of `modelDescription.xml`.
+/// Parses what [`ModelDescription`] holds from the text of
+/// `modelDescription.xml`, with `fmi-schema` (the FMI 2.0 XSD as Rust types).
 pub fn parse_model_description(xml: &str) -> Result<ModelDescription, String> {
-    let mut reader = Reader::from_str(xml);
-    let (mut guid, mut model_identifier, mut default_experiment) = (None, None, None);
-    let mut variables = Vec::new();
-    // Open elements, outermost first: a type element counts only as the
-    // direct child of a `ScalarVariable`.
-    let mut open: Vec<Vec<u8>> = Vec::new();
-    // The `ScalarVariable` being read: name, value reference, type.
-    let mut current: Option<(String, fmi2ValueReference, Option<VariableType>)> = None;
-    loop {
-        let event = reader
-            .read_event()
-            .map_err(|e| format!("not well-formed XML: {e}"))?;
-        let (element, is_empty) = match &event {
-            Event::Start(e) => (e, false),
-            Event::Empty(e) => (e, true),
-            Event::End(_) => {
-                if open.pop().as_deref() == Some(b"ScalarVariable") {
-                    variables.push(finish_variable(current.take())?);
-                }
-                continue;
-            }
-            Event::Eof => break,
-            _ => continue,
-        };
-        let tag = element.name().as_ref().to_vec();
-        let parent = open.last().map(Vec::as_slice);
-        match (tag.as_slice(), parent) {
-            (b"fmiModelDescription", None) => guid = Some(required(element, "guid")?),
-            (b"CoSimulation", Some(b"fmiModelDescription")) => {
-                model_identifier = Some(required(element, "modelIdentifier")?)
-            }
-            (b"DefaultExperiment", Some(b"fmiModelDescription")) => {
-                default_experiment = Some(DefaultExperiment {
-                    start_time: real(element, "startTime")?,
-                    stop_time: real(element, "stopTime")?,
-                    step_size: real(element, "stepSize")?,
-                    tolerance: real(element, "tolerance")?,
-                })
-            }
-            (b"ScalarVariable", Some(b"ModelVariables")) => {
-                let name = required(element, "name")?;
-                let text = required(element, "valueReference")?;
-                let vr = text.trim().parse().map_err(|_| {
-                    format!("ScalarVariable `{name}`: valueReference \"{text}\" is not an unsigned integer")
-                })?;
-                current = Some((name, vr, None));
-            }
-            (type_tag, Some(b"ScalarVariable")) => {
-                let kind = match type_tag {
-                    b"Real" => Some(VariableType::Real),
-                    b"Integer" => Some(VariableType::Integer),
-                    b"Boolean" => Some(VariableType::Boolean),
-                    b"String" => Some(VariableType::String),
-                    b"Enumeration" => Some(VariableType::Enumeration),
-                    _ => None,
-                };
-                if let (Some(kind), Some((name, _, slot))) = (kind, current.as_mut()) {
-                    if slot.replace(kind).is_some() {
-                        return Err(format!("ScalarVariable `{name}` has two type elements"));
-                    }
-                }
-            }
-            _ => {}
-        }
-        if is_empty {
-            if tag == b"ScalarVariable" {
-                variables.push(finish_variable(current.take())?);
-            }
-        } else {
-            open.push(tag);
-        }
-    }
+    let parsed: Fmi2ModelDescription = fmi_schema::deserialize(xml)
+        .map_err(|e| format!("not a valid FMI 2.0 model description: {e}"))?;
+    let model_identifier = parsed
+        .co_simulation
+        .as_ref()
+        .map(|cs| cs.model_identifier.clone())
+        .ok_or("no <CoSimulation modelIdentifier=...>: not a Co-Simulation FMU")?;
+    let variables = parsed
+        .model_variables
+        .variables
+        .iter()
+        .map(|v| ScalarVariable {
+            name: v.name.clone(),
+            value_reference: v.value_reference,
+            kind: match v.elem {
+                ScalarVariableElement::Real(_) => VariableType::Real,
+                ScalarVariableElement::Integer(_) => VariableType::Integer,
+                ScalarVariableElement::Boolean(_) => VariableType::Boolean,
+                ScalarVariableElement::String => VariableType::String,
+                ScalarVariableElement::Enumeration => VariableType::Enumeration,
+            },
+        })
+        .collect();
     Ok(ModelDescription {
-        guid: guid.ok_or("the root element is not <fmiModelDescription guid=...>")?,
-        model_identifier: model_identifier
-            .ok_or("no <CoSimulation modelIdentifier=...>: not a Co-Simulation FMU")?,
-        default_experiment,
+        guid: parsed.guid,
+        model_identifier,
+        default_experiment: parsed.default_experiment.map(|e| DefaultExperiment {
+            start_time: e.start_time,
+            stop_time: e.stop_time,
+            step_size: e.step_size,
+            tolerance: e.tolerance,
+        }),
         variables,
     })
-}
-
-fn finish_variable(
-    read: Option<(String, fmi2ValueReference, Option<VariableType>)>,
-) -> Result<ScalarVariable, String> {
-    let (name, value_reference, kind) =
-        read.ok_or("a <ScalarVariable> outside <ModelVariables>")?;
-    let kind = kind.ok_or_else(|| {
-        format!("ScalarVariable `{name}` has no Real/Integer/Boolean/String/Enumeration element")
-    })?;
-    Ok(ScalarVariable {
-        name,
-        value_reference,
-        kind,
-    })
-}
-
-/// A fresh directory below [`std::env::temp_dir`], removed with its contents on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new() -> Result<TempDir, String> {
-        static NEXT: AtomicUsize = AtomicUsize::new(0);
-        loop {
-            let n = NEXT.fetch_add(1, Ordering::Relaxed);
-            let path = std::env::temp_dir().join(format!("build-fmu-{}-{n}", std::process::id()));
-            match std::fs::create_dir(&path) {
-                Ok(()) => return Ok(TempDir(path)),
-                // Left by an earlier process with the same id: take the next.
-                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
-                Err(e) => return Err(format!("cannot create {}: {e}", path.display())),
-            }
-        }
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        // Best effort: a leftover directory in the temp dir harms nothing.
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
 }
 
 // The function types of `fmi2FunctionTypes.h` (FMI 2.0.4 §2.1.5, §4.2.1,
@@ -275,7 +156,7 @@ pub struct Fmu {
     functions: Functions,
     // Dropped in this order: the library is unloaded, then its file removed.
     _library: Library,
-    unpacked: TempDir,
+    unpacked: tempfile::TempDir,
 }
 
 impl Fmu {
@@ -296,14 +177,20 @@ impl Fmu {
         let description = parse_model_description(&xml)
             .map_err(|e| context(format!("modelDescription.xml: {e}")))?;
 
-        let unpacked = TempDir::new().map_err(context)?;
-        archive
-            .extract(&unpacked.0)
-            .map_err(|e| context(format!("cannot unpack into {}: {e}", unpacked.0.display())))?;
+        let unpacked = tempfile::Builder::new()
+            .prefix("build-fmu-")
+            .tempdir()
+            .map_err(|e| context(format!("cannot create a temporary directory: {e}")))?;
+        archive.extract(unpacked.path()).map_err(|e| {
+            context(format!(
+                "cannot unpack into {}: {e}",
+                unpacked.path().display()
+            ))
+        })?;
         let binary = format!("binaries/linux64/{}.so", description.model_identifier);
         // SAFETY: loading runs the library's initializers; an FMU's shared
         // object is trusted code, as with every importer.
-        let library = unsafe { Library::new(unpacked.0.join(&binary)) }
+        let library = unsafe { Library::new(unpacked.path().join(&binary)) }
             .map_err(|e| context(format!("cannot load {binary}: {e}")))?;
         let functions = resolve(&library).map_err(|e| context(format!("{binary}: {e}")))?;
         Ok(Fmu {
@@ -323,7 +210,7 @@ impl Fmu {
         let name = CString::new(instance_name).map_err(|e| context(e.to_string()))?;
         let guid =
             CString::new(self.description.guid.as_str()).map_err(|e| context(e.to_string()))?;
-        let resources = CString::new(file_uri(&self.unpacked.0.join("resources")))
+        let resources = CString::new(file_uri(&self.unpacked.path().join("resources")))
             .map_err(|e| context(e.to_string()))?;
         let log = Box::new(LogCapture::new());
         // Boxed: the FMU may keep the pointer until fmi2FreeInstance (§2.1.5).
@@ -609,14 +496,17 @@ mod tests {
         let refused =
             |from: &str, to: &str| parse_model_description(&XML.replace(from, to)).unwrap_err();
         assert!(refused("<CoSimulation", "<ModelExchange").contains("not a Co-Simulation FMU"));
-        assert!(refused(r#"guid="{abc}""#, "").contains("no `guid` attribute"));
-        assert!(refused(r#"valueReference="7""#, r#"valueReference="-7""#)
-            .contains("ScalarVariable `x & y`: valueReference \"-7\" is not an unsigned integer"));
-        assert!(refused("<Real/>", "").contains("`x & y` has no Real/Integer"));
-        assert!(refused("<Real/>", "<Real/><Integer/>").contains("`x & y` has two type elements"));
-        assert!(refused(r#"stopTime="2""#, r#"stopTime="two""#)
-            .contains("<DefaultExperiment stopTime=\"two\"> is not a number"));
-        assert!(refused("</ModelVariables>", "").contains("not well-formed XML"));
+        for (from, to) in [
+            (r#"guid="{abc}""#, ""),
+            (r#"valueReference="7""#, r#"valueReference="-7""#),
+            (r#"stopTime="2""#, r#"stopTime="two""#),
+            ("</ModelVariables>", ""),
+        ] {
+            assert!(
+                refused(from, to).starts_with("not a valid FMI 2.0 model description: "),
+                "{from} -> {to}"
+            );
+        }
     }
 
     #[test]
@@ -633,15 +523,5 @@ mod tests {
         assert_eq!(status_name(fmi2Status::Pending as c_int), "fmi2Pending");
         assert_eq!(status_name(-1), "the invalid status -1");
         assert_eq!(status_name(6), "the invalid status 6");
-    }
-
-    #[test]
-    fn temporary_directories_are_unique_and_removed() {
-        let (a, b) = (TempDir::new().unwrap(), TempDir::new().unwrap());
-        assert_ne!(a.0, b.0);
-        let path = a.0.clone();
-        std::fs::write(path.join("f"), b"x").unwrap();
-        drop(a);
-        assert!(!path.exists());
     }
 }

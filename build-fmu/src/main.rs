@@ -4,16 +4,17 @@
 //! cargo run --release -p build-fmu                     # all FMUs
 //! cargo run --release -p build-fmu -- --only FlexGear  # one FMU
 //! cargo run --release -p build-fmu -- --dev            # debug binaries
-//! cargo run --release -p build-fmu -- --write-model-description
 //! ```
 //!
 //! For each FMU of [`registry::FMUS`]: build its cdylib in release (cargo as a
-//! subprocess), write `target/fmu/<Id>.fmu` with the model description and
-//! documentation generated from the variable table this binary links, then,
-//! if the FMU has an [`registry::ExperimentPlan`], run its default experiment
-//! through the packaged FMU's C API and write `target/fmu/<Id>-default.csv` and
-//! `<Id>-default.svg`. `--write-model-description` only regenerates the
-//! committed model descriptions.
+//! subprocess), write `target/fmu/<Id>.fmu` with it and the committed
+//! `modelDescription/<Id>/` files (which each FMU crate's
+//! `tests/model_description.rs` keeps equal to its variable table; see
+//! [`fmi2_describe::committed`]), then, if the FMU has an
+//! [`registry::ExperimentPlan`], run its default experiment through the
+//! packaged FMU's C API and write `target/fmu/<Id>-default.csv` and
+//! `<Id>-default.svg`. The smoke run instantiates with the committed GUID, so
+//! a stale description is refused there too.
 
 mod cargo_build;
 mod experiment;
@@ -29,22 +30,19 @@ mod ssp;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use flexgear::fmi2::documentation::write_documentation;
-use flexgear::fmi2::model_description::{check_committed, write_model_description};
+use fmi2_describe::committed::{documentation_path, model_description_path, REGENERATE_COMMAND};
 
 use cargo_build::{Profile, Workspace};
 use package::FmuContents;
 use registry::{ExperimentPlan, FmuSource};
 
-/// The command that regenerates the committed model descriptions.
-pub const REGENERATE_COMMAND: &str =
-    "cargo run --release -p build-fmu -- --write-model-description";
-
-const USAGE: &str = "usage: build-fmu [--dev] [--only <Id>] | --write-model-description
-  (no option)                build, package and smoke-run every FMU into <target>/fmu/
-  --only <Id>                the same for one FMU
-  --dev                      package dev-profile binaries (quicker to build, with debug info)
-  --write-model-description  regenerate the committed modelDescription files and stop";
+const USAGE: &str = "usage: build-fmu [--dev] [--only <Id>]
+  (no option)   build, package and smoke-run every FMU into <target>/fmu/
+  --only <Id>   the same for one FMU
+  --dev         package dev-profile binaries (quicker to build, with debug info)
+The model descriptions packed are the committed modelDescription/<Id>/ files;
+after a change of a variable table, rewrite them with
+  UPDATE_MODEL_DESCRIPTIONS=1 cargo test --workspace --test model_description";
 
 /// What the command line asks for.
 #[derive(Debug, PartialEq)]
@@ -53,14 +51,12 @@ enum Mode {
         only: Option<String>,
         profile: Profile,
     },
-    WriteModelDescription,
     Help,
 }
 
 fn parse_args(args: &[String]) -> Result<Mode, String> {
     let unexpected = || format!("unexpected arguments {args:?}\n{USAGE}");
     match args {
-        [flag] if flag == "--write-model-description" => return Ok(Mode::WriteModelDescription),
         [flag] if flag == "--help" || flag == "-h" => return Ok(Mode::Help),
         _ => {}
     }
@@ -83,7 +79,6 @@ fn main() -> ExitCode {
             println!("{USAGE}");
             Ok(())
         }
-        Mode::WriteModelDescription => write_committed_descriptions(),
         Mode::Build { only, profile } => build(only.as_deref(), profile),
     });
     match result {
@@ -95,34 +90,31 @@ fn main() -> ExitCode {
     }
 }
 
-/// The model description and documentation of `fmu`, from the linked table.
-fn describe(fmu: &FmuSource) -> Result<(String, String), String> {
-    let info = (fmu.info)();
-    if info.model_identifier != fmu.id {
+/// The committed model description and documentation of `fmu`, checked to
+/// describe a Co-Simulation FMU with identifier `fmu.id`.
+fn describe(fmu: &FmuSource, workspace_root: &Path) -> Result<(String, String), String> {
+    let read = |path: PathBuf| {
+        std::fs::read_to_string(&path).map_err(|e| {
+            format!(
+                "cannot read {}: {e}; write it with `{REGENERATE_COMMAND}`",
+                path.display()
+            )
+        })
+    };
+    let xml_path = model_description_path(workspace_root, fmu.id);
+    let xml = read(xml_path.clone())?;
+    let html = read(documentation_path(workspace_root, fmu.id))?;
+    let parsed = importer::parse_model_description(&xml)
+        .map_err(|e| format!("{}: {e}", xml_path.display()))?;
+    if parsed.model_identifier != fmu.id {
         return Err(format!(
-            "registry entry `{}` links a ModelInfo with modelIdentifier `{}`",
-            fmu.id, info.model_identifier
+            "{} describes modelIdentifier `{}`, not the registry's `{}`",
+            xml_path.display(),
+            parsed.model_identifier,
+            fmu.id
         ));
     }
-    let guid = (fmu.guid)(info);
-    let xml = write_model_description(info, &guid).map_err(|e| format!("{}: {e}", fmu.id))?;
-    let html = write_documentation(info, &guid, fmu.documentation)
-        .map_err(|e| format!("{}: {e}", fmu.id))?;
     Ok((xml, html))
-}
-
-fn write_committed_descriptions() -> Result<(), String> {
-    let workspace = Workspace::locate()?;
-    for fmu in registry::FMUS {
-        let Some(relative) = fmu.committed_description else {
-            continue;
-        };
-        let (xml, _) = describe(fmu)?;
-        let path = workspace.root.join(relative);
-        write_file(&path, xml.as_bytes())?;
-        println!("wrote {}", path.display());
-    }
-    Ok(())
 }
 
 fn build(only: Option<&str>, profile: Profile) -> Result<(), String> {
@@ -139,7 +131,7 @@ fn build(only: Option<&str>, profile: Profile) -> Result<(), String> {
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let mut built = Vec::new();
     for fmu in fmus {
-        let fmu_path = package_fmu(fmu, &workspace, &out_dir, profile)?;
+        let fmu_path = package_fmu(fmu, &workspace.root, &out_dir, profile)?;
         if let Some(plan) = fmu.experiment {
             smoke_run(fmu.id, &fmu_path, plan, &out_dir)?;
         }
@@ -172,31 +164,28 @@ fn pack_ssp(
     Ok(())
 }
 
-/// Builds and packs `fmu` into `<out_dir>/<Id>.fmu`; warns when its committed
-/// model description is stale.
+/// Builds and packs `fmu` into `<out_dir>/<Id>.fmu`.
 fn package_fmu(
     fmu: &FmuSource,
-    workspace: &Workspace,
+    workspace_root: &Path,
     out_dir: &Path,
     profile: Profile,
 ) -> Result<PathBuf, String> {
-    if let Some(relative) = fmu.committed_description {
-        let (xml, _) = describe(fmu)?;
-        if let Err(stale) =
-            check_committed(&workspace.root.join(relative), &xml, REGENERATE_COMMAND)
-        {
-            eprintln!("build-fmu: warning: {stale}");
-        }
-    }
-    let so = cargo_build::build_cdylib(fmu.package, fmu.lib_name, fmu.features, profile)?;
-    let path = pack(fmu, &so, out_dir)?;
+    let so = cargo_build::build_cdylib(fmu.package, fmu.lib_name, profile)?;
+    let path = pack(fmu, workspace_root, &so, out_dir)?;
     println!("wrote {}", path.display());
     Ok(path)
 }
 
-/// Writes `<out_dir>/<Id>.fmu` from the linked table and the shared object `so`.
-fn pack(fmu: &FmuSource, so: &Path, out_dir: &Path) -> Result<PathBuf, String> {
-    let (xml, html) = describe(fmu)?;
+/// Writes `<out_dir>/<Id>.fmu` from the committed files and the shared
+/// object `so`.
+fn pack(
+    fmu: &FmuSource,
+    workspace_root: &Path,
+    so: &Path,
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
+    let (xml, html) = describe(fmu, workspace_root)?;
     let binary = std::fs::read(so).map_err(|e| format!("cannot read {}: {e}", so.display()))?;
     let path = out_dir.join(format!("{}.fmu", fmu.id));
     package::write_fmu(
@@ -254,15 +243,22 @@ mod tests {
         list.iter().map(|s| s.to_string()).collect()
     }
 
-    /// Every registry entry links a table that describes itself under its id,
-    /// and its smoke run names only real variables of that table.
+    fn workspace_root() -> &'static Path {
+        Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap()
+    }
+
+    /// Every registry entry has committed files that describe it under its
+    /// id, and its smoke run names only Real variables of its description.
     #[test]
     fn every_registered_fmu_describes_itself_and_plans_known_variables() {
-        use flexgear::fmi2::variable::Kind;
         for fmu in registry::FMUS {
-            let (xml, html) = describe(fmu).unwrap();
-            assert!(xml.contains(&format!("modelIdentifier=\"{}\"", fmu.id)));
-            assert!(html.contains(&format!("<h1>{}</h1>", (fmu.info)().model_name)));
+            let (xml, html) = describe(fmu, workspace_root()).unwrap();
+            let description = importer::parse_model_description(&xml).unwrap();
+            assert!(
+                html.contains(&format!("<code>{}</code>", description.guid)),
+                "{}",
+                fmu.id
+            );
             let Some(plan) = fmu.experiment else { continue };
             let named = plan
                 .recorded
@@ -270,10 +266,10 @@ mod tests {
                 .chain(plan.panels.iter().flat_map(|p| p.series))
                 .chain(plan.summaries.iter().flat_map(|s| s.variables));
             for name in named {
-                let variable = (fmu.info)().variables.iter().find(|v| v.name == *name);
-                assert!(
-                    matches!(variable.map(|v| v.kind), Some(Kind::Real { .. })),
-                    "{}: `{name}` is not a Real variable of its table",
+                assert_eq!(
+                    description.variable(name).map(|v| v.kind),
+                    Some(importer::VariableType::Real),
+                    "{}: `{name}` is not a Real variable of its description",
                     fmu.id
                 );
                 assert!(
@@ -285,50 +281,54 @@ mod tests {
         }
     }
 
-    /// Fails while a committed model description (FlexGear's
-    /// `modelDescription/modelDescription.xml`) differs from its table, and
-    /// says how to regenerate it.
     #[test]
-    fn committed_model_descriptions_are_fresh() {
-        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
-        let committed: Vec<_> = registry::FMUS
-            .iter()
-            .filter_map(|fmu| fmu.committed_description.map(|path| (fmu, path)))
-            .collect();
+    fn a_missing_or_foreign_description_is_refused_by_name() {
+        let dir = tempfile::tempdir().unwrap();
+        let ghost = FmuSource {
+            id: "Ghost",
+            package: "ghost",
+            lib_name: "Ghost",
+            experiment: None,
+        };
+        let e = describe(&ghost, dir.path()).unwrap_err();
+        assert!(e.contains("Ghost") && e.contains(REGENERATE_COMMAND), "{e}");
+        let baseline = registry::find("Baseline").unwrap();
+        let impostor = FmuSource {
+            id: "FlexGear",
+            ..*baseline
+        };
+        let copy = model_description_path(dir.path(), "FlexGear");
+        std::fs::create_dir_all(copy.parent().unwrap()).unwrap();
+        std::fs::copy(model_description_path(workspace_root(), "Baseline"), &copy).unwrap();
+        let docs = documentation_path(dir.path(), "FlexGear");
+        std::fs::create_dir_all(docs.parent().unwrap()).unwrap();
+        std::fs::write(&docs, "<html/>").unwrap();
+        let e = describe(&impostor, dir.path()).unwrap_err();
         assert!(
-            committed.iter().any(|(fmu, _)| fmu.id == "FlexGear"),
-            "FlexGear keeps a committed model description"
+            e.contains("modelIdentifier `Baseline`, not the registry's `FlexGear`"),
+            "{e}"
         );
-        for (fmu, path) in committed {
-            let (xml, _) = describe(fmu).unwrap();
-            if let Err(stale) = check_committed(&root.join(path), &xml, REGENERATE_COMMAND) {
-                panic!("{stale}");
-            }
-        }
     }
 
     /// Baseline solves `dx/dt = -k x + u` exactly per step; with the defaults
     /// `x0 = k = 1`, `u = 0`, 20 000 steps accumulate about n·ε of rounding.
     const EXACT_DECAY_RELATIVE: f64 = 1e-10;
 
-    /// The whole path on the Baseline FMU: its cdylib packed with the linked
-    /// table, read back with the zip crate, then loaded and stepped through
-    /// its C API by build-fmu's importer.
-    /// The Baseline cdylib (dev profile, for speed) packed with the linked
-    /// table into `<temp>/build-fmu-<test>-<pid>/Baseline.fmu`.
-    fn packaged_baseline(test: &str) -> (&'static FmuSource, PathBuf) {
+    /// The Baseline cdylib (dev profile, for speed) packed with its committed
+    /// files into a fresh temporary directory (removed when the guard drops).
+    fn packaged_baseline() -> (&'static FmuSource, PathBuf, tempfile::TempDir) {
         let fmu = registry::find("Baseline").unwrap();
-        let so = cargo_build::build_cdylib(fmu.package, fmu.lib_name, fmu.features, Profile::Dev)
-            .unwrap();
-        let out_dir = std::env::temp_dir().join(format!("build-fmu-{test}-{}", std::process::id()));
-        std::fs::create_dir_all(&out_dir).unwrap();
-        (fmu, pack(fmu, &so, &out_dir).unwrap())
+        let so = cargo_build::build_cdylib(fmu.package, fmu.lib_name, Profile::Dev).unwrap();
+        let out_dir = tempfile::tempdir().unwrap();
+        let path = pack(fmu, workspace_root(), &so, out_dir.path()).unwrap();
+        (fmu, path, out_dir)
     }
 
     #[test]
     fn baseline_is_packaged_and_runs_through_its_c_api() {
-        let (fmu, path) = packaged_baseline("e2e");
-        let out_dir = path.parent().unwrap();
+        // The whole path: packed, read back with the zip crate, then loaded
+        // and stepped through its C API by build-fmu's importer.
+        let (fmu, path, _dir) = packaged_baseline();
 
         let archive = zip::ZipArchive::new(std::fs::File::open(&path).unwrap()).unwrap();
         let names: Vec<_> = archive.file_names().collect();
@@ -358,7 +358,6 @@ mod tests {
             );
             assert_eq!(der_x[k], -x[k], "der(x) = -k x + u at t = {t}");
         }
-        std::fs::remove_dir_all(out_dir).unwrap();
     }
 
     /// The `fmi` crate, an independent importer, records the same run of the
@@ -366,14 +365,13 @@ mod tests {
     /// binary, so any difference is an importer's fault.
     #[test]
     fn our_importer_and_the_fmi_crate_record_the_same_run() {
-        let (fmu, path) = packaged_baseline("cross-check");
+        let (fmu, path, _dir) = packaged_baseline();
         let recorded = fmu.experiment.unwrap().recorded;
         let ours = experiment::run_default_experiment(&path, recorded).unwrap();
         let theirs = fmi_crate_reference::run_default_experiment(&path, recorded);
         assert_eq!(ours.recording.names, recorded);
         assert_eq!(ours.recording.time.len(), ours.steps + 1);
         assert_eq!(ours.recording, theirs);
-        std::fs::remove_dir_all(path.parent().unwrap()).unwrap();
     }
 
     /// A call the FMI 2.0 state machine forbids (§4.2.4: no `fmi2DoStep`
@@ -381,7 +379,7 @@ mod tests {
     /// and the FMU's own message, which the log also keeps.
     #[test]
     fn refused_calls_name_the_function_the_status_and_the_fmu_reason() {
-        let (_, path) = packaged_baseline("refused");
+        let (_, path, _dir) = packaged_baseline();
         let fmu = importer::Fmu::open(&path).unwrap();
         let mut instance = fmu.instantiate("refused").unwrap();
         let e = instance.do_step(0.0, 1e-3).unwrap_err();
@@ -392,21 +390,20 @@ mod tests {
         assert!(e.starts_with(&expected), "{e}");
         let log = instance.take_log();
         assert_eq!(log.len(), 1, "{log:?}");
-        assert_eq!(log[0].status, flexgear::fmi2::types::fmi2Status::Error);
+        assert_eq!(log[0].status, fmi2_export::types::fmi2Status::Error);
         assert!(e.ends_with(&format!("{})", log[0].message)), "{e}");
         drop(instance);
         drop(fmu);
-        std::fs::remove_dir_all(path.parent().unwrap()).unwrap();
     }
 
     #[test]
     fn importer_errors_name_the_fmu_and_the_cause() {
-        let out_dir = std::env::temp_dir().join(format!("build-fmu-bad-{}", std::process::id()));
-        std::fs::create_dir_all(&out_dir).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let out_dir = dir.path();
         let fmu = registry::find("Baseline").unwrap();
         let not_a_library = out_dir.join("junk.so");
         std::fs::write(&not_a_library, b"not an ELF file").unwrap();
-        let path = pack(fmu, &not_a_library, &out_dir).unwrap();
+        let path = pack(fmu, workspace_root(), &not_a_library, out_dir).unwrap();
         let e = experiment::run_default_experiment(&path, &["x"])
             .err()
             .unwrap();
@@ -421,7 +418,6 @@ mod tests {
             .err()
             .unwrap();
         assert!(e.contains("missing.fmu: cannot open"), "{e}");
-        std::fs::remove_dir_all(&out_dir).unwrap();
     }
 
     #[test]
@@ -455,10 +451,7 @@ mod tests {
         ] {
             assert!(parse_args(&args(bad)).is_err(), "{bad:?}");
         }
-        assert_eq!(
-            parse_args(&args(&["--write-model-description"])),
-            Ok(Mode::WriteModelDescription)
-        );
+        assert!(parse_args(&args(&["--write-model-description"])).is_err());
         let e = parse_args(&args(&["--frobnicate"])).unwrap_err();
         assert!(
             e.contains("unexpected arguments") && e.contains("usage"),

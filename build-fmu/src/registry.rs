@@ -1,42 +1,23 @@
-//! The FMUs of the workspace, as data: where each comes from, how its
-//! description and documentation are made, and what its smoke run records,
-//! plots and reports.
+//! The FMUs of the workspace, as data: which crate builds each and what its
+//! smoke run records, plots and reports.
 //!
-//! Adding an FMU (say DeckMotion) is: a workspace crate with
-//! `crate-type = ["cdylib", "rlib"]`, `[lib] name = "<Id>"` (or any name, given
-//! as `lib_name`) and its `export_fmi2!` behind a non-default feature; a
-//! dependency of build-fmu on it (without that feature, so this binary links no
-//! `fmi2*` symbols); its prose in `build-fmu/doc/<Id>/`; one [`FmuSource`] in
-//! [`FMUS`].
-
-use baseline::Baseline;
-use deck_motion::fmu::DeckMotionFmu;
-use flexgear::fmi2::documentation::ModelDocumentation;
-use flexgear::fmi2::guid::guid;
-use flexgear::fmi2::variable::ModelInfo;
-use flexgear::fmi2::Fmi2Model;
-use flexgear::fmu::FlexGearFmu;
+//! Adding an FMU is: a workspace crate with `crate-type = ["cdylib", "rlib"]`
+//! whose root invokes `fmi2_export::export_fmi2!` for its model, its prose in
+//! `<crate>/doc/` and the one-line `tests/model_description.rs`
+//! (`fmi2_describe::committed_files_test!`) that writes its committed
+//! `modelDescription/<Id>/` files; then one [`FmuSource`] line in [`FMUS`].
+//! build-fmu links none of the FMU crates (their `fmi2*` symbols would
+//! clash): it packs the committed files with the freshly built binary.
 
 /// One FMU built by `build-fmu`.
 pub struct FmuSource {
-    /// `modelIdentifier`: the name of `<Id>.fmu` and `binaries/linux64/<Id>.so`.
+    /// `modelIdentifier`: the name of `<Id>.fmu`, `binaries/linux64/<Id>.so`
+    /// and of its folder `modelDescription/<Id>/`.
     pub id: &'static str,
     /// The cargo package whose cdylib is the FMU binary.
     pub package: &'static str,
     /// The package's library target name (`lib<name>.so` is what cargo builds).
     pub lib_name: &'static str,
-    /// Cargo features the FMU binary is built with (comma-separated; may be
-    /// empty).
-    pub features: &'static str,
-    /// The variable table, from the package linked as an rlib.
-    pub info: fn() -> &'static ModelInfo,
-    /// The GUID the binary embeds and checks (the same function it uses).
-    pub guid: fn(&ModelInfo) -> String,
-    /// The model's prose for `documentation/index.html`.
-    pub documentation: &'static ModelDocumentation,
-    /// The workspace-relative path of the committed copy of the model
-    /// description, if the FMU keeps one.
-    pub committed_description: Option<&'static str>,
     /// The smoke run of the default experiment, if any.
     pub experiment: Option<&'static ExperimentPlan>,
 }
@@ -126,17 +107,6 @@ pub const FLEXGEAR_EXPERIMENT: ExperimentPlan = ExperimentPlan {
     ],
 };
 
-/// A model's prose from `build-fmu/doc/<Id>/{overview,equations,assumptions}.html`.
-macro_rules! documentation {
-    ($id:literal) => {
-        ModelDocumentation {
-            overview_html: include_str!(concat!("../doc/", $id, "/overview.html")),
-            equations_html: include_str!(concat!("../doc/", $id, "/equations.html")),
-            assumptions_html: include_str!(concat!("../doc/", $id, "/assumptions.html")),
-        }
-    };
-}
-
 /// The Baseline smoke run: the exact decay of `x` from `x0`.
 const BASELINE_EXPERIMENT: ExperimentPlan = ExperimentPlan {
     recorded: &["x", "der(x)"],
@@ -191,40 +161,11 @@ const DECK_MOTION_EXPERIMENT: ExperimentPlan = ExperimentPlan {
 };
 
 /// Every FMU of the workspace, built in this order.
+#[rustfmt::skip]
 pub const FMUS: &[FmuSource] = &[
-    FmuSource {
-        id: "FlexGear",
-        package: "flexgear",
-        lib_name: "flexgear",
-        features: "fmu",
-        info: FlexGearFmu::info,
-        guid,
-        documentation: &documentation!("FlexGear"),
-        committed_description: Some("modelDescription/modelDescription.xml"),
-        experiment: Some(&FLEXGEAR_EXPERIMENT),
-    },
-    FmuSource {
-        id: "Baseline",
-        package: "baseline-fmu",
-        lib_name: "Baseline",
-        features: "",
-        info: Baseline::info,
-        guid,
-        documentation: &documentation!("Baseline"),
-        committed_description: None,
-        experiment: Some(&BASELINE_EXPERIMENT),
-    },
-    FmuSource {
-        id: "DeckMotion",
-        package: "deck-motion",
-        lib_name: "DeckMotion",
-        features: "fmu",
-        info: DeckMotionFmu::info,
-        guid,
-        documentation: &documentation!("DeckMotion"),
-        committed_description: None,
-        experiment: Some(&DECK_MOTION_EXPERIMENT),
-    },
+    FmuSource { id: "FlexGear", package: "flexgear-fmu", lib_name: "FlexGear", experiment: Some(&FLEXGEAR_EXPERIMENT) },
+    FmuSource { id: "Baseline", package: "baseline-fmu", lib_name: "Baseline", experiment: Some(&BASELINE_EXPERIMENT) },
+    FmuSource { id: "DeckMotion", package: "deck-motion", lib_name: "DeckMotion", experiment: Some(&DECK_MOTION_EXPERIMENT) },
 ];
 
 /// The FMU with identifier `id`.

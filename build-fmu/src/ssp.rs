@@ -382,12 +382,12 @@ impl SsdWriter {
 mod tests {
     use std::io::Read;
 
-    use flexgear::fmi2::variable::{Causality, Kind};
+    use fmi2_describe::committed::model_description_path;
+    use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement};
     use quick_xml::events::Event;
     use quick_xml::Reader;
 
     use super::*;
-    use crate::registry;
 
     /// An element of a parsed SSD: its name, its attributes and its depth.
     #[derive(Debug)]
@@ -522,7 +522,7 @@ mod tests {
         assert_eq!(all[at].get("name"), Some("reference.source"));
         assert_eq!(all[at + 1].name, "ssv:Integer");
         // Item 2 of FlexGear's own ReferenceSource type is `deck`.
-        let items = flexgear::variables::ENUMERATIONS[0].items;
+        let items = FlexGear::variables::ENUMERATIONS[0].items;
         let deck = items.iter().position(|i| i.name == "deck").unwrap() + 1;
         assert_eq!(all[at + 1].get("value"), Some(deck.to_string().as_str()));
         // The binding sits inside the gear component.
@@ -537,14 +537,21 @@ mod tests {
         assert!(gear < at && at < deck_component);
     }
 
-    /// Connectors and parameters name real variables of the linked tables,
-    /// with the causality the SSD gives them.
+    /// Connectors and parameters name real variables of the committed model
+    /// descriptions, with the causality the SSD gives them.
     #[test]
     fn connectors_and_parameters_are_variables_of_their_fmus() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
         for component in FLEXGEAR_ON_DECK.components {
-            let info = (registry::find(component.fmu).unwrap().info)();
+            let path = model_description_path(root, component.fmu);
+            let xml = std::fs::read_to_string(&path).unwrap();
+            let description: Fmi2ModelDescription = fmi_schema::deserialize(&xml).unwrap();
             let variable = |name: &str| {
-                let found = info.variables.iter().find(|v| v.name == name);
+                let found = description
+                    .model_variables
+                    .variables
+                    .iter()
+                    .find(|v| v.name == name);
                 found.unwrap_or_else(|| panic!("{}: no variable `{name}`", component.fmu))
             };
             for connector in component.connectors {
@@ -554,19 +561,24 @@ mod tests {
                     ConnectorKind::Output => Causality::Output,
                 };
                 assert_eq!(v.causality, causality, "{}", connector.name);
-                assert!(matches!(v.kind, Kind::Real { .. }), "{}", connector.name);
+                assert!(
+                    matches!(v.elem, ScalarVariableElement::Real(_)),
+                    "{}",
+                    connector.name
+                );
             }
             for parameter in component.parameters {
                 let v = variable(parameter.name);
                 assert_eq!(v.causality, Causality::Parameter, "{}", parameter.name);
-                let fits = match (parameter.value, v.kind) {
-                    (ParameterValue::Integer(_), Kind::Integer { .. }) => true,
-                    (ParameterValue::Integer(n), Kind::Enumeration { type_name }) => {
-                        let t = info.enumerations.iter().find(|t| t.name == type_name);
-                        (1..=t.unwrap().items.len() as i64).contains(&n)
-                    }
-                    _ => false,
-                };
+                // An SSP binds FMI 2.0 Integers; the OSP engines ignore
+                // Enumerations, so a bound parameter must be an Integer.
+                let fits = matches!(
+                    (parameter.value, &v.elem),
+                    (
+                        ParameterValue::Integer(_),
+                        ScalarVariableElement::Integer(_)
+                    )
+                );
                 assert!(fits, "{} = {:?}", parameter.name, parameter.value);
             }
         }

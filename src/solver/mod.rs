@@ -46,8 +46,8 @@
 //! it allocates nothing while stepping.
 
 mod etd;
-pub mod stiff;
 pub mod phi;
+pub mod stiff;
 
 pub use etd::{Integrator, Modal};
 

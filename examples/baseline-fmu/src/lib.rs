@@ -19,14 +19,14 @@
 //! `ε/(k·h)²` relative to cancellation, negligible for the steps in use.
 #![allow(non_snake_case)] // the library is named `Baseline` so the binary is `libBaseline.so`
 
-use flexgear::fmi2::fmu_state::{Decoder, Encoder};
-use flexgear::fmi2::logger::STANDARD_LOG_CATEGORIES;
-use flexgear::fmi2::variable::*;
-use flexgear::fmi2::{Fmi2Model, ModelError, StepFailure};
+use fmi2_export::fmu_state::{Decoder, Encoder};
+use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
+use fmi2_export::variable::*;
+use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 
 /// Value references of the variable table.
 pub mod vr {
-    use flexgear::fmi2::variable::ValueReference;
+    use fmi2_export::variable::ValueReference;
     /// `x`, the state (output).
     pub const X: ValueReference = 1;
     /// `der(x)` (output).
@@ -345,4 +345,4 @@ impl Fmi2Model for Baseline {
     }
 }
 
-flexgear::export_fmi2!(Baseline);
+fmi2_export::export_fmi2!(Baseline);

@@ -4,10 +4,10 @@
 
 use std::ffi::{CStr, CString};
 
-use flexgear::fmi2::guid::guid;
-use flexgear::fmi2::log_capture::LogCapture;
-use flexgear::fmi2::types::*;
-use flexgear::fmi2::Fmi2Model;
+use fmi2_export::guid::guid;
+use fmi2_export::types::*;
+use fmi2_export::Fmi2Model;
+use fmi2_testing::log_capture::LogCapture;
 use Baseline::{vr, Baseline as Model};
 
 /// 1000 steps of a few roundings each (ε ≈ 1.1e-16 per operation), with

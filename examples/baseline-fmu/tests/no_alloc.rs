@@ -5,16 +5,15 @@
 
 use std::ffi::CString;
 
-use flexgear::fmi2::guid::guid;
-use flexgear::fmi2::log_capture::LogCapture;
-use flexgear::fmi2::types::*;
-use flexgear::fmi2::Fmi2Model;
+use fmi2_export::guid::guid;
+use fmi2_export::types::*;
+use fmi2_export::Fmi2Model;
+use fmi2_testing::log_capture::LogCapture;
 use Baseline::{vr, Baseline as Model};
 
-#[path = "../../../tests/common/counting_allocator.rs"]
-mod counting_allocator;
+use fmi2_testing::counting_allocator::allocations;
 
-use counting_allocator::allocations;
+fmi2_testing::install_counting_allocator!();
 
 #[test]
 fn set_step_get_allocate_nothing_after_initialization() {

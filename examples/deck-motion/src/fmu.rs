@@ -7,9 +7,9 @@
 //! initialization mode; parameter consistency is checked at
 //! `fmi2ExitInitializationMode` with a message naming the parameter.
 
-use flexgear::fmi2::fmu_state::{Decoder, Encoder};
-use flexgear::fmi2::variable::{ModelInfo, ValueReference};
-use flexgear::fmi2::{Fmi2Model, ModelError, StepFailure};
+use fmi2_export::fmu_state::{Decoder, Encoder};
+use fmi2_export::variable::{ModelInfo, ValueReference};
+use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 
 use crate::config::{DeckConfig, SeaKind};
 use crate::motion::{DeckMotion, Kinematics, SpotMotion};

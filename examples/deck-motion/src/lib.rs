@@ -26,5 +26,4 @@ pub mod spreading;
 pub mod variables;
 pub mod waves;
 
-#[cfg(feature = "fmu")]
-flexgear::export_fmi2!(fmu::DeckMotionFmu);
+fmi2_export::export_fmi2!(fmu::DeckMotionFmu);

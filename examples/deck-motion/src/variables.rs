@@ -1,15 +1,15 @@
 //! DeckMotion's one variable table: value references, names, units,
 //! descriptions and the model description metadata (FMU.md §1-2, DECK.md §3).
 
-use flexgear::fmi2::logger::STANDARD_LOG_CATEGORIES;
-use flexgear::fmi2::variable::*;
+use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
+use fmi2_export::variable::*;
 
 use crate::config::{KNOT, MAX_COMPONENTS, MIN_COMPONENTS};
 use crate::sea_state::{FIRST_SEA_STATE, LAST_SEA_STATE};
 
 /// Value references.
 pub mod vr {
-    use flexgear::fmi2::variable::ValueReference;
+    use fmi2_export::variable::ValueReference;
 
     pub const ROLL: ValueReference = 1;
     pub const ROLL_RATE: ValueReference = 2;

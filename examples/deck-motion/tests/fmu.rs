@@ -2,14 +2,13 @@
 //! functions the exported `fmi2*` symbols call): table, lifecycle,
 //! parameters, refusals, output derivatives and FMU state.
 
-#[path = "../../../tests/common/session.rs"]
-mod session;
+use fmi2_testing::session;
 
-use flexgear::fmi2::entry as e;
-use flexgear::fmi2::guid::guid;
-use flexgear::fmi2::model_description::write_model_description;
-use flexgear::fmi2::types::fmi2Status;
-use flexgear::fmi2::Fmi2Model;
+use fmi2_describe::model_description::write_model_description;
+use fmi2_export::entry as e;
+use fmi2_export::guid::guid;
+use fmi2_export::types::fmi2Status;
+use fmi2_export::Fmi2Model;
 use std::collections::HashSet;
 use DeckMotion::config::DeckConfig;
 use DeckMotion::fmu::DeckMotionFmu;

@@ -1,0 +1,164 @@
+//! Logging through the importer's callback, gated by category, and the GUID.
+
+use fmi2_export::entry as e;
+use fmi2_export::guid::guid;
+use fmi2_export::types::*;
+use fmi2_export::variable::{ModelInfo, Start, Variable};
+use fmi2_export::Fmi2Model;
+
+use super::probe::*;
+
+fn set_debug_logging(s: &Session, on: bool, names: &[&str]) -> fmi2Status {
+    let owned: Vec<_> = names.iter().map(|n| cstring(n)).collect();
+    let pointers: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+    unsafe { e::set_debug_logging::<Probe>(s.c, on as i32, pointers.len(), pointers.as_ptr()) }
+}
+
+/// A `fmi2Discard` from a fresh initialized session; returns the records.
+fn discard_once(s: &Session) -> Vec<(String, String)> {
+    assert_eq!(s.set_boolean(IN_DISCARD, true), fmi2Status::Ok);
+    assert_eq!(s.step(0.0, 0.1), fmi2Status::Discard);
+    s.logged()
+        .into_iter()
+        .map(|r| (r.category, r.message))
+        .collect()
+}
+
+#[test]
+fn debug_messages_follow_the_category_switches() {
+    // Why a step was discarded is always sent, like errors: the importer
+    // must learn it whether or not it switched debug logging on.
+    let discard_reason = vec![(
+        "logStatusDiscard".to_owned(),
+        "fmi2DoStep: step from 0 by 0.1 discarded at t = 0.05: probe discard requested".to_owned(),
+    )];
+    let s = Session::initialized();
+    assert_eq!(
+        discard_once(&s),
+        discard_reason,
+        "logging off: only the discard reason"
+    );
+
+    let s = Session::initialized();
+    assert_eq!(
+        set_debug_logging(&s, true, &["logStatusDiscard"]),
+        fmi2Status::Ok
+    );
+    assert_eq!(discard_once(&s), discard_reason);
+
+    let s = Session::initialized();
+    assert_eq!(set_debug_logging(&s, true, &["logCalls"]), fmi2Status::Ok);
+    let records = discard_once(&s);
+    let calls: Vec<&str> = records
+        .iter()
+        .filter(|(category, _)| category == "logCalls")
+        .map(|(_, m)| m.as_str())
+        .collect();
+    assert_eq!(calls, ["fmi2SetBoolean", "fmi2DoStep"], "the call trace");
+    assert_eq!(records.len(), 3, "the call trace and the discard reason");
+
+    let s = Session::initialized();
+    assert_eq!(set_debug_logging(&s, true, &["logAll"]), fmi2Status::Ok);
+    assert_eq!(discard_once(&s).len(), 3, "logAll: calls and the discard");
+
+    let s = Session::with_logging(true);
+    assert_eq!(s.setup(None, 0.0, None), fmi2Status::Ok);
+    assert_eq!(
+        set_debug_logging(&s, false, &["logAll", "logCalls"]),
+        fmi2Status::Ok
+    );
+    assert_eq!(
+        s.logged().len(),
+        2,
+        "loggingOn at instantiation: setup and the switch call traced"
+    );
+    assert_eq!(s.enter(), fmi2Status::Ok);
+    assert!(
+        s.logged().is_empty(),
+        "logCalls (and logAll, which covers it) switched off"
+    );
+    assert_eq!(set_debug_logging(&s, false, &[]), fmi2Status::Ok);
+    assert_eq!(s.step(1.0, 0.1), fmi2Status::Error);
+    assert_eq!(s.logged().len(), 1, "errors are always sent");
+}
+
+#[test]
+fn only_the_declared_categories_are_accepted() {
+    let s = Session::initialized();
+    assert_eq!(
+        set_debug_logging(&s, true, &["logCalls", "logNope"]),
+        fmi2Status::Error
+    );
+    let accepted: Vec<&str> = Probe::info()
+        .log_categories
+        .iter()
+        .map(|c| c.name)
+        .collect();
+    assert_eq!(
+        s.last_error(),
+        format!(
+            "fmi2SetDebugLogging: unknown log category \"logNope\"; accepted: {}",
+            accepted.join(", ")
+        )
+    );
+    for required in ["logStatusError", "logStatusWarning", "logAll"] {
+        assert!(accepted.contains(&required), "{required}");
+    }
+}
+
+fn leaked_info(change: impl FnOnce(&mut Vec<Variable>)) -> &'static ModelInfo {
+    let mut variables = Probe::info().variables.to_vec();
+    change(&mut variables);
+    let info = ModelInfo {
+        variables: Box::leak(variables.into_boxed_slice()),
+        ..*Probe::info()
+    };
+    Box::leak(Box::new(info))
+}
+
+#[test]
+fn the_guid_is_a_deterministic_hash_of_the_interface() {
+    let g = guid(Probe::info());
+    assert_eq!(g, guid(Probe::info()));
+    let hex_groups: Vec<&str> = g
+        .trim_start_matches('{')
+        .trim_end_matches('}')
+        .split('-')
+        .collect();
+    assert_eq!(
+        hex_groups.iter().map(|h| h.len()).collect::<Vec<_>>(),
+        [8, 4, 4, 4, 12],
+        "{g}"
+    );
+    assert!(hex_groups.iter().all(|h| h
+        .chars()
+        .all(|c| c.is_ascii_hexdigit() && !c.is_ascii_uppercase())));
+    assert!(g.starts_with('{') && g.ends_with('}'));
+
+    let changed = [
+        guid(leaked_info(|v| v[0].start = Some(Start::Real(2.5)))),
+        guid(leaked_info(|v| v[0].name = "p.renamed")),
+        guid(leaked_info(|v| v[0].vr = 0)),
+        guid(leaked_info(|v| {
+            v[1].variability = fmi2_export::variable::Variability::Fixed
+        })),
+        guid(leaked_info(|v| {
+            v[3].causality = fmi2_export::variable::Causality::Local
+        })),
+        guid(leaked_info(|v| {
+            v.pop();
+        })),
+        guid(&ModelInfo {
+            capabilities: fmi2_export::variable::CoSimulationCapabilities {
+                can_interpolate_inputs: false,
+                ..Probe::info().capabilities
+            },
+            ..*Probe::info()
+        }),
+    ];
+    for (k, other) in changed.iter().enumerate() {
+        assert_ne!(*other, g, "change {k} kept the GUID");
+    }
+    let described = guid(leaked_info(|v| v[0].description = "reworded"));
+    assert_eq!(described, g, "a description is not interface");
+}
