@@ -495,7 +495,13 @@ mod tests {
     fn bad_descriptions_are_refused_with_the_reason() {
         let refused =
             |from: &str, to: &str| parse_model_description(&XML.replace(from, to)).unwrap_err();
-        assert!(refused("<CoSimulation", "<ModelExchange").contains("not a Co-Simulation FMU"));
+        let model_exchange_only = XML.replace(
+            r#"<CoSimulation modelIdentifier="Model" canHandleVariableCommunicationStepSize="true"/>"#,
+            "",
+        );
+        assert!(parse_model_description(&model_exchange_only)
+            .unwrap_err()
+            .contains("not a Co-Simulation FMU"));
         for (from, to) in [
             (r#"guid="{abc}""#, ""),
             (r#"valueReference="7""#, r#"valueReference="-7""#),

@@ -255,7 +255,7 @@ mod tests {
             let (xml, html) = describe(fmu, workspace_root()).unwrap();
             let description = importer::parse_model_description(&xml).unwrap();
             assert!(
-                html.contains(&format!("<code>{}</code>", description.guid)),
+                html.contains(&format!("<td>{}</td>", description.guid)),
                 "{}",
                 fmu.id
             );

@@ -97,7 +97,7 @@ pub struct Connection {
     pub offset: f64,
 }
 
-/// `reference.source = deck` (FlexGear's `ReferenceSource` item 2).
+/// `reference.source = deck` (FlexGear's Integer value 2).
 const REFERENCE_SOURCE_DECK: i64 = 2;
 
 const fn input(name: &'static str) -> Connector {
@@ -521,10 +521,17 @@ mod tests {
         let at = all.iter().position(|e| e.name == "ssv:Parameter").unwrap();
         assert_eq!(all[at].get("name"), Some("reference.source"));
         assert_eq!(all[at + 1].name, "ssv:Integer");
-        // Item 2 of FlexGear's own ReferenceSource type is `deck`.
-        let items = FlexGear::variables::ENUMERATIONS[0].items;
-        let deck = items.iter().position(|i| i.name == "deck").unwrap() + 1;
-        assert_eq!(all[at + 1].get("value"), Some(deck.to_string().as_str()));
+        // FlexGear's committed description documents the Integer's values.
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let xml = std::fs::read_to_string(model_description_path(root, "FlexGear")).unwrap();
+        let description: Fmi2ModelDescription = fmi_schema::deserialize(&xml).unwrap();
+        let source = description.model_variable_by_name("reference.source").unwrap();
+        let value = all[at + 1].get("value").unwrap();
+        assert!(
+            source.description.as_deref().unwrap().contains(&format!("{value} deck")),
+            "{:?}",
+            source.description
+        );
         // The binding sits inside the gear component.
         let gear = all
             .iter()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Baseline" guid="{65f0616c-f25d-a394-5725-1f8cab3542ea}" description="Trivial one-state FMU dx/dt = -k*x + u, solved exactly (benchmark baseline)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Baseline" guid="{ca3eb448-5d71-87e5-de17-691b58056de0}" description="Trivial one-state FMU dx/dt = -k*x + u, solved exactly (benchmark baseline)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Baseline" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -29,7 +29,7 @@
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k" valueReference="4" description="Decay rate k (&gt; 0); may change between steps" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" start="1"/>
+      <Real unit="1/s" min="0" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="x0" valueReference="5" description="Initial value of x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexGear" guid="{12df36ea-4441-ec48-23bc-1e562f3bb926}" description="Compliant robotic landing gear of a VTOL UAV: rigid fuselage rolling about its centre, two flexible Euler-Bernoulli legs (FFRF, 2-term Ritz), reference-velocity PD roll control (Drones 2025, 9(6), 434)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexGear" guid="{ed83ba29-13ea-163b-4b3b-6ac1c2b67e7a}" description="Compliant robotic landing gear of a VTOL UAV: rigid fuselage rolling about its centre, two flexible Euler-Bernoulli legs (FFRF, 2-term Ritz), reference-velocity PD roll control (Drones 2025, 9(6), 434)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FlexGear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -68,14 +68,6 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="ReferenceSource" description="Where the controller&apos;s desired roll comes from">
-      <Enumeration>
-        <Item name="sinusoid" value="1" description="a sin(2 pi f t), the paper&apos;s test"/>
-        <Item name="deck" value="2" description="the inputs deck.roll, deck.rollRate, deck.rollAcceleration"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: the call succeeded but something needs attention"/>
     <Category name="logStatusDiscard" description="Why a call returned fmi2Discard (e.g. the integrator could not complete a step)"/>
@@ -87,40 +79,40 @@
   <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="fuselage.mass" valueReference="1" description="Fuselage mass (informative: the hub model&apos;s centre is fixed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="20"/>
+      <Real unit="kg" min="0" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="fuselage.radius" valueReference="2" description="Fuselage radius: distance from the roll centre to the leg roots" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.15"/>
+      <Real unit="m" displayUnit="mm" min="0" start="0.15"/>
     </ScalarVariable>
     <ScalarVariable name="fuselage.inertia" valueReference="3" description="Fuselage moment of inertia about its centre" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.225"/>
+      <Real unit="kg.m2" min="0" start="0.225"/>
     </ScalarVariable>
     <ScalarVariable name="leg.length" valueReference="10" description="Length l of each flexible link" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.25"/>
+      <Real unit="m" displayUnit="mm" min="0" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="leg.thickness" valueReference="11" description="Thickness t of each link in the bending plane" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0025"/>
+      <Real unit="m" displayUnit="mm" min="0" start="0.0025"/>
     </ScalarVariable>
     <ScalarVariable name="leg.width" valueReference="12" description="Width w of each link" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.02"/>
+      <Real unit="m" displayUnit="mm" min="0" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="leg.links" valueReference="13" description="Number n of identical parallel links per leg (&gt;= 1), merged into one composite beam" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="leg.youngsModulus" valueReference="14" description="Young&apos;s modulus E of the link material (Ti-13 default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="GPa" start="114000000000"/>
+      <Real unit="Pa" displayUnit="GPa" min="0" start="114000000000"/>
     </ScalarVariable>
     <ScalarVariable name="leg.density" valueReference="15" description="Density of the link material" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="4820"/>
+      <Real unit="kg/m3" min="0" start="4820"/>
     </ScalarVariable>
     <ScalarVariable name="leg.yieldStrength" valueReference="16" description="Yield strength of the link material" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="MPa" start="1170000000"/>
+      <Real unit="Pa" displayUnit="MPa" min="0" start="1170000000"/>
     </ScalarVariable>
     <ScalarVariable name="leg.safetyFactor" valueReference="17" description="Safety factor: allowable stress = yield strength / safety factor" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="leg.dampingRatio" valueReference="18" description="Damping ratio of the first leg mode (stiffness-proportional damping; 0 = undamped)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.01"/>
+      <Real unit="1" min="0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="leg.attachAngle" valueReference="19" description="Angle of the leg roots below the body x-axis (0 = paper geometry)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -155,35 +147,35 @@
     <ScalarVariable name="init.legL.q2" valueReference="45" description="Initial left-leg Ritz coordinate q2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="reference.source" valueReference="50" description="Desired-roll source: sinusoid (paper) or deck (the deck.* inputs)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ReferenceSource" start="1"/>
+    <ScalarVariable name="reference.source" valueReference="50" description="Desired-roll source: 1 sinusoid (the paper&apos;s a sin(2 pi f t)), 2 deck (the inputs deck.roll, deck.rollRate, deck.rollAcceleration)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="reference.amplitude" valueReference="51" description="Amplitude a of the sinusoidal desired roll" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="reference.frequency" valueReference="52" description="Frequency f of the sinusoidal desired roll (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="Hz" start="0.2"/>
+      <Real unit="Hz" min="0" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="controller.lambda" valueReference="60" description="Reference-velocity gain lambda (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" start="4"/>
+      <Real unit="1/s" min="0" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="controller.kd" valueReference="61" description="Derivative gain K_D (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="5"/>
+      <Real unit="N.m.s/rad" min="0" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="controller.kp" valueReference="62" description="Proportional gain K_P (&gt;= 0; 0 = pure reference-velocity form)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/rad" start="0"/>
+      <Real unit="N.m/rad" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="controller.torqueLimit" valueReference="63" description="Symmetric saturation of the control torque (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="100"/>
+      <Real unit="N.m" min="0" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="solver.relativeTolerance" valueReference="70" description="Relative tolerance of the integrator&apos;s local error (fmi2SetupExperiment&apos;s tolerance overrides it)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1e-8"/>
+      <Real unit="1" min="0" max="1" start="1e-8"/>
     </ScalarVariable>
     <ScalarVariable name="solver.absoluteTolerance" valueReference="71" description="Absolute tolerance of the local error, in state units (rad, m, rad/s, m/s)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1e-8"/>
+      <Real unit="1" min="0" start="1e-8"/>
     </ScalarVariable>
     <ScalarVariable name="solver.maxStep" valueReference="72" description="Largest internal integration step" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="0.1"/>
+      <Real unit="s" min="0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="deck.roll" valueReference="100" description="Desired roll when reference.source = deck (FlexGear frame: = -ship roll)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>

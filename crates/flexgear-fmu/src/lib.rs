@@ -6,6 +6,8 @@
 //! [`flexgear::simulation::Simulation`], and the crate's cdylib exports the
 //! 34 `fmi2*` functions for it.
 
+#![allow(non_snake_case)] // the library is named `FlexGear` so the binary is `libFlexGear.so`
+
 pub mod fmu;
 pub mod variables;
 

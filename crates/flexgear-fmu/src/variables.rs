@@ -1,247 +1,106 @@
-//! THE variable table of FlexGear.fmu: one row per FMI variable (FMU.md §4),
-//! with explicit, stable value references. The get/set dispatch of
-//! [`crate::fmu`], `modelDescription.xml`, the unit definitions and the GUID
-//! all come from here.
+//! THE variable table of FlexGear.fmu (docs/FMU.md §4): one row per FMI
+//! variable, the only place a variable is written. Its value reference,
+//! name, description, type, causality, variability, start, unit, bounds and
+//! where its value lives all stand in the row; the value-reference
+//! constants, the get/set dispatch, the FMU-state field order,
+//! `modelDescription.xml` and the GUID come from it
+//! ([`fmi2_export::variable_table!`]).
+//!
+//! Blocks by causality: parameters below 100, inputs from 100, outputs from
+//! 200, calculated parameters from 300 (checked by a test). The `min` of a
+//! parameter that must be positive is 0 (FMI bounds are inclusive); the
+//! model refuses 0 itself with the rule `> 0`.
 
+use flexgear::model::ReferenceSource;
 use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
 use fmi2_export::variable::*;
 
-/// Value references. Never renumber: other people's system structures
-/// refer to them. Blocks by causality: parameters below [`vr::FIRST_INPUT`],
-/// then inputs, outputs and calculated parameters (checked by a test).
-pub mod vr {
-    use fmi2_export::variable::ValueReference as Vr;
-    /// First value reference of the inputs block.
-    pub const FIRST_INPUT: Vr = 100;
-    /// First value reference of the outputs block.
-    pub const FIRST_OUTPUT: Vr = 200;
-    /// First value reference of the calculated parameters block.
-    pub const FIRST_CALCULATED: Vr = 300;
-    pub const FUSELAGE_MASS: Vr = 1;
-    pub const FUSELAGE_RADIUS: Vr = 2;
-    pub const FUSELAGE_INERTIA: Vr = 3;
-    pub const LEG_LENGTH: Vr = 10;
-    pub const LEG_THICKNESS: Vr = 11;
-    pub const LEG_WIDTH: Vr = 12;
-    pub const LEG_LINKS: Vr = 13;
-    pub const LEG_YOUNGS_MODULUS: Vr = 14;
-    pub const LEG_DENSITY: Vr = 15;
-    pub const LEG_YIELD_STRENGTH: Vr = 16;
-    pub const LEG_SAFETY_FACTOR: Vr = 17;
-    pub const LEG_DAMPING_RATIO: Vr = 18;
-    pub const LEG_ATTACH_ANGLE: Vr = 19;
-    pub const LEG_SPLAY_ANGLE: Vr = 20;
-    pub const GRAVITY: Vr = 30;
-    pub const NONLINEAR: Vr = 31;
-    pub const HOLD_ROLL: Vr = 32;
-    pub const INIT_ROLL: Vr = 40;
-    pub const INIT_ROLL_RATE: Vr = 41;
-    pub const INIT_LEG_R_Q1: Vr = 42;
-    pub const INIT_LEG_R_Q2: Vr = 43;
-    pub const INIT_LEG_L_Q1: Vr = 44;
-    pub const INIT_LEG_L_Q2: Vr = 45;
-    pub const REFERENCE_SOURCE: Vr = 50;
-    pub const REFERENCE_AMPLITUDE: Vr = 51;
-    pub const REFERENCE_FREQUENCY: Vr = 52;
-    pub const CONTROLLER_LAMBDA: Vr = 60;
-    pub const CONTROLLER_KD: Vr = 61;
-    pub const CONTROLLER_KP: Vr = 62;
-    pub const CONTROLLER_TORQUE_LIMIT: Vr = 63;
-    pub const SOLVER_RELATIVE_TOLERANCE: Vr = 70;
-    pub const SOLVER_ABSOLUTE_TOLERANCE: Vr = 71;
-    pub const SOLVER_MAX_STEP: Vr = 72;
-    pub const DECK_ROLL: Vr = 100;
-    pub const DECK_ROLL_RATE: Vr = 101;
-    pub const DECK_ROLL_ACCELERATION: Vr = 102;
-    pub const DISTURBANCE_TORQUE: Vr = 103;
-    pub const ROLL: Vr = 200;
-    pub const ROLL_RATE: Vr = 201;
-    pub const ROLL_ACCELERATION: Vr = 202;
-    pub const REFERENCE_ROLL: Vr = 203;
-    pub const REFERENCE_ROLL_RATE: Vr = 204;
-    pub const CONTROL_TORQUE: Vr = 205;
-    pub const CONTROL_ERROR: Vr = 206;
-    /// First of the nine outputs of the right leg (`legR.q1` … `legR.stressRatio`).
-    pub const LEG_R_FIRST: Vr = 210;
-    /// First of the nine outputs of the left leg.
-    pub const LEG_L_FIRST: Vr = 220;
-    pub const ENERGY_KINETIC: Vr = 230;
-    pub const ENERGY_POTENTIAL: Vr = 231;
-    pub const ENERGY_TOTAL: Vr = 232;
-    pub const ANGULAR_MOMENTUM: Vr = 233;
-    pub const POWER_INPUT: Vr = 234;
-    pub const POWER_DISSIPATED: Vr = 235;
-    pub const GRAVITY_TORQUE: Vr = 236;
-    pub const GEAR_TOTAL_INERTIA: Vr = 300;
-    pub const LEG_NATURAL_FREQUENCY: Vr = 301;
-    pub const LEG_MASS: Vr = 302;
-    pub const LEG_MAX_TIP_SLOPE: Vr = 303;
-    pub const GEAR_MAX_GROUND_ANGLE: Vr = 304;
-}
-
-/// A Real parameter row of this table.
-const fn parameter(
-    vr: ValueReference,
-    name: &'static str,
-    description: &'static str,
-    unit: &'static str,
-    display_unit: Option<&'static str>,
-    start: f64,
-    variability: Variability,
-) -> Variable {
-    let kind = Kind::real(unit, display_unit);
-    Variable::parameter(vr, name, description, kind, variability, Start::Real(start))
-}
-
-const fn input(
-    vr: ValueReference,
-    name: &'static str,
-    description: &'static str,
-    unit: &'static str,
-    display_unit: Option<&'static str>,
-) -> Variable {
-    Variable::real_input(vr, name, description, Kind::real(unit, display_unit))
-}
-
-const fn output(
-    vr: ValueReference,
-    name: &'static str,
-    description: &'static str,
-    unit: &'static str,
-    display_unit: Option<&'static str>,
-) -> Variable {
-    Variable::output(vr, name, description, Kind::real(unit, display_unit))
-}
-
-const fn calculated(
-    vr: ValueReference,
-    name: &'static str,
-    description: &'static str,
-    unit: &'static str,
-    display_unit: Option<&'static str>,
-) -> Variable {
-    Variable::calculated(vr, name, description, Kind::real(unit, display_unit))
-}
-
-use Variability::{Fixed, Tunable};
+use crate::fmu::FlexGearFmu;
 
 const DEG: Option<&str> = Some("deg");
 const MM: Option<&str> = Some("mm");
 
-/// Defaults of MODEL.md §8 (the same numbers as `Params::default()`, checked
-/// by a test).
-pub static VARIABLES: &[Variable] = &[
-    parameter(vr::FUSELAGE_MASS, "fuselage.mass", "Fuselage mass (informative: the hub model's centre is fixed)", "kg", None, 20.0, Fixed),
-    parameter(vr::FUSELAGE_RADIUS, "fuselage.radius", "Fuselage radius: distance from the roll centre to the leg roots", "m", MM, 0.15, Fixed),
-    parameter(vr::FUSELAGE_INERTIA, "fuselage.inertia", "Fuselage moment of inertia about its centre", "kg.m2", None, 0.225, Fixed),
-    parameter(vr::LEG_LENGTH, "leg.length", "Length l of each flexible link", "m", MM, 0.25, Fixed),
-    parameter(vr::LEG_THICKNESS, "leg.thickness", "Thickness t of each link in the bending plane", "m", MM, 0.0025, Fixed),
-    parameter(vr::LEG_WIDTH, "leg.width", "Width w of each link", "m", MM, 0.02, Fixed),
-    Variable {
-        vr: vr::LEG_LINKS,
-        name: "leg.links",
-        description: "Number n of identical parallel links per leg (>= 1), merged into one composite beam",
-        kind: Kind::Integer { min: Some(1), max: None },
-        causality: Causality::Parameter,
-        variability: Fixed,
-        initial: Some(Initial::Exact),
-        start: Some(Start::Integer(2)),
-    },
-    parameter(vr::LEG_YOUNGS_MODULUS, "leg.youngsModulus", "Young's modulus E of the link material (Ti-13 default)", "Pa", Some("GPa"), 114e9, Fixed),
-    parameter(vr::LEG_DENSITY, "leg.density", "Density of the link material", "kg/m3", None, 4820.0, Fixed),
-    parameter(vr::LEG_YIELD_STRENGTH, "leg.yieldStrength", "Yield strength of the link material", "Pa", Some("MPa"), 1170e6, Fixed),
-    parameter(vr::LEG_SAFETY_FACTOR, "leg.safetyFactor", "Safety factor: allowable stress = yield strength / safety factor", "1", None, 1.0, Fixed),
-    parameter(vr::LEG_DAMPING_RATIO, "leg.dampingRatio", "Damping ratio of the first leg mode (stiffness-proportional damping; 0 = undamped)", "1", None, 0.01, Fixed),
-    parameter(vr::LEG_ATTACH_ANGLE, "leg.attachAngle", "Angle of the leg roots below the body x-axis (0 = paper geometry)", "rad", DEG, 0.0, Fixed),
-    parameter(vr::LEG_SPLAY_ANGLE, "leg.splayAngle", "Angle of the undeformed legs below the body x-axis (0 = horizontal legs)", "rad", DEG, 0.0, Fixed),
-    parameter(vr::GRAVITY, "environment.gravity", "Gravitational acceleration, acting along -y", "m/s2", None, 9.81, Fixed),
-    Variable {
-        vr: vr::NONLINEAR,
-        name: "model.nonlinear",
-        description: "true: full FFRF model; false: the paper's linear model (constant inertia, no velocity-quadratic terms)",
-        kind: Kind::Boolean,
-        causality: Causality::Parameter,
-        variability: Fixed,
-        initial: Some(Initial::Exact),
-        start: Some(Start::Boolean(true)),
-    },
-    Variable {
-        vr: vr::HOLD_ROLL,
-        name: "model.holdRoll",
-        description: "Test-rig mode: lock the fuselage roll at init.roll so only the legs move",
-        kind: Kind::Boolean,
-        causality: Causality::Parameter,
-        variability: Fixed,
-        initial: Some(Initial::Exact),
-        start: Some(Start::Boolean(false)),
-    },
-    parameter(vr::INIT_ROLL, "init.roll", "Initial fuselage roll angle (counter-clockwise positive)", "rad", DEG, 0.0, Fixed),
-    parameter(vr::INIT_ROLL_RATE, "init.rollRate", "Initial fuselage roll rate", "rad/s", Some("deg/s"), 0.0, Fixed),
-    parameter(vr::INIT_LEG_R_Q1, "init.legR.q1", "Initial right-leg Ritz coordinate q1 (the (x/l)^2 shape)", "m", MM, 7.5e-3, Fixed),
-    parameter(vr::INIT_LEG_R_Q2, "init.legR.q2", "Initial right-leg Ritz coordinate q2 (the (x/l)^3 shape)", "m", MM, -2.5e-3, Fixed),
-    parameter(vr::INIT_LEG_L_Q1, "init.legL.q1", "Initial left-leg Ritz coordinate q1 (along the left leg's normal, which points down)", "m", MM, -7.5e-3, Fixed),
-    parameter(vr::INIT_LEG_L_Q2, "init.legL.q2", "Initial left-leg Ritz coordinate q2", "m", MM, 2.5e-3, Fixed),
-    Variable {
-        vr: vr::REFERENCE_SOURCE,
-        name: "reference.source",
-        description: "Desired-roll source: sinusoid (paper) or deck (the deck.* inputs)",
-        kind: Kind::Enumeration { type_name: "ReferenceSource" },
-        causality: Causality::Parameter,
-        variability: Fixed,
-        initial: Some(Initial::Exact),
-        start: Some(Start::Enumeration(1)),
-    },
-    parameter(vr::REFERENCE_AMPLITUDE, "reference.amplitude", "Amplitude a of the sinusoidal desired roll", "rad", DEG, 0.17453292519943295, Tunable),
-    parameter(vr::REFERENCE_FREQUENCY, "reference.frequency", "Frequency f of the sinusoidal desired roll (>= 0)", "Hz", None, 0.2, Tunable),
-    parameter(vr::CONTROLLER_LAMBDA, "controller.lambda", "Reference-velocity gain lambda (>= 0)", "1/s", None, 4.0, Tunable),
-    parameter(vr::CONTROLLER_KD, "controller.kd", "Derivative gain K_D (>= 0)", "N.m.s/rad", None, 5.0, Tunable),
-    parameter(vr::CONTROLLER_KP, "controller.kp", "Proportional gain K_P (>= 0; 0 = pure reference-velocity form)", "N.m/rad", None, 0.0, Tunable),
-    parameter(vr::CONTROLLER_TORQUE_LIMIT, "controller.torqueLimit", "Symmetric saturation of the control torque (>= 0)", "N.m", None, 100.0, Tunable),
-    parameter(vr::SOLVER_RELATIVE_TOLERANCE, "solver.relativeTolerance", "Relative tolerance of the integrator's local error (fmi2SetupExperiment's tolerance overrides it)", "1", None, 1e-8, Tunable),
-    parameter(vr::SOLVER_ABSOLUTE_TOLERANCE, "solver.absoluteTolerance", "Absolute tolerance of the local error, in state units (rad, m, rad/s, m/s)", "1", None, 1e-8, Tunable),
-    parameter(vr::SOLVER_MAX_STEP, "solver.maxStep", "Largest internal integration step", "s", None, 0.1, Tunable),
-    input(vr::DECK_ROLL, "deck.roll", "Desired roll when reference.source = deck (FlexGear frame: = -ship roll)", "rad", DEG),
-    input(vr::DECK_ROLL_RATE, "deck.rollRate", "Rate of deck.roll", "rad/s", Some("deg/s")),
-    input(vr::DECK_ROLL_ACCELERATION, "deck.rollAcceleration", "Acceleration of deck.roll", "rad/s2", None),
-    input(vr::DISTURBANCE_TORQUE, "disturbance.torque", "External torque on the fuselage, counter-clockwise positive", "N.m", None),
-    output(vr::ROLL, "fuselage.roll", "Fuselage roll angle theta (counter-clockwise positive)", "rad", DEG),
-    output(vr::ROLL_RATE, "fuselage.rollRate", "Fuselage roll rate", "rad/s", Some("deg/s")),
-    output(vr::ROLL_ACCELERATION, "fuselage.rollAcceleration", "Fuselage roll acceleration", "rad/s2", None),
-    output(vr::REFERENCE_ROLL, "reference.roll", "Desired roll theta_d", "rad", DEG),
-    output(vr::REFERENCE_ROLL_RATE, "reference.rollRate", "Desired roll rate", "rad/s", Some("deg/s")),
-    output(vr::CONTROL_TORQUE, "control.torque", "Saturated control torque u on the fuselage", "N.m", None),
-    output(vr::CONTROL_ERROR, "control.error", "Tracking error theta - theta_d", "rad", DEG),
-    output(vr::LEG_R_FIRST, "legR.q1", "Right-leg Ritz coordinate q1", "m", MM),
-    output(vr::LEG_R_FIRST + 1, "legR.q2", "Right-leg Ritz coordinate q2", "m", MM),
-    output(vr::LEG_R_FIRST + 2, "legR.q1Rate", "Rate of legR.q1", "m/s", None),
-    output(vr::LEG_R_FIRST + 3, "legR.q2Rate", "Rate of legR.q2", "m/s", None),
-    output(vr::LEG_R_FIRST + 4, "legR.tipDeflection", "Right tip deflection along the leg normal (up for the paper geometry)", "m", MM),
-    output(vr::LEG_R_FIRST + 5, "legR.tipSlope", "Right tip slope relative to the undeformed leg", "rad", DEG),
-    output(vr::LEG_R_FIRST + 6, "legR.rootMoment", "Bending moment at the right leg's root (whole leg)", "N.m", None),
-    output(vr::LEG_R_FIRST + 7, "legR.rootStress", "Bending stress at the right leg's root (each link)", "Pa", Some("MPa")),
-    output(vr::LEG_R_FIRST + 8, "legR.stressRatio", "Right root stress over the allowable stress (>= 1 means yield)", "1", None),
-    output(vr::LEG_L_FIRST, "legL.q1", "Left-leg Ritz coordinate q1", "m", MM),
-    output(vr::LEG_L_FIRST + 1, "legL.q2", "Left-leg Ritz coordinate q2", "m", MM),
-    output(vr::LEG_L_FIRST + 2, "legL.q1Rate", "Rate of legL.q1", "m/s", None),
-    output(vr::LEG_L_FIRST + 3, "legL.q2Rate", "Rate of legL.q2", "m/s", None),
-    output(vr::LEG_L_FIRST + 4, "legL.tipDeflection", "Left tip deflection along the leg normal (down for the paper geometry)", "m", MM),
-    output(vr::LEG_L_FIRST + 5, "legL.tipSlope", "Left tip slope relative to the undeformed leg", "rad", DEG),
-    output(vr::LEG_L_FIRST + 6, "legL.rootMoment", "Bending moment at the left leg's root (whole leg)", "N.m", None),
-    output(vr::LEG_L_FIRST + 7, "legL.rootStress", "Bending stress at the left leg's root (each link)", "Pa", Some("MPa")),
-    output(vr::LEG_L_FIRST + 8, "legL.stressRatio", "Left root stress over the allowable stress (>= 1 means yield)", "1", None),
-    output(vr::ENERGY_KINETIC, "energy.kinetic", "Kinetic energy T of fuselage and legs", "J", None),
-    output(vr::ENERGY_POTENTIAL, "energy.potential", "Elastic energy plus the legs' gravity potential (from the centre's height)", "J", None),
-    output(vr::ENERGY_TOTAL, "energy.total", "energy.kinetic + energy.potential", "J", None),
-    output(vr::ANGULAR_MOMENTUM, "angularMomentum", "Angular momentum about the fuselage centre", "kg.m2/s", None),
-    output(vr::POWER_INPUT, "power.input", "Power of control and disturbance torques, (u + tau) * rollRate", "W", None),
-    output(vr::POWER_DISSIPATED, "power.dissipated", "Power dissipated by structural damping in the legs", "W", None),
-    output(vr::GRAVITY_TORQUE, "gravity.torque", "Torque of gravity on the legs about the centre", "N.m", None),
-    calculated(vr::GEAR_TOTAL_INERTIA, "gear.totalInertia", "J = fuselage inertia + undeformed legs about the centre (the controller's inertia)", "kg.m2", None),
-    calculated(vr::LEG_NATURAL_FREQUENCY, "leg.naturalFrequency", "First natural frequency of the clamped leg (Ritz)", "Hz", None),
-    calculated(vr::LEG_MASS, "leg.mass", "Mass of one leg (all its links)", "kg", None),
-    calculated(vr::LEG_MAX_TIP_SLOPE, "leg.maxTipSlope", "Stress-limited tip slope of a link under a pure end moment (paper Eq. 23)", "rad", DEG),
-    calculated(vr::GEAR_MAX_GROUND_ANGLE, "gear.maxGroundAngle", "Largest ground angle the legs reach at leg.maxTipSlope (PRB 1R, rigid offset = leg.length)", "rad", DEG),
-];
+const fn real(unit: &'static str, display_unit: Option<&'static str>) -> Kind {
+    Kind::real(unit, display_unit)
+}
+
+fmi2_export::variable_table! {
+    model = FlexGearFmu;
+    FUSELAGE_MASS = 1: real_parameter("fuselage.mass", "Fuselage mass (informative: the hub model's centre is fixed)", Fixed, real("kg", None).with_min(0.0), 20.0, fuselage.mass);
+    FUSELAGE_RADIUS = 2: real_parameter("fuselage.radius", "Fuselage radius: distance from the roll centre to the leg roots", Fixed, real("m", MM).with_min(0.0), 0.15, fuselage.radius);
+    FUSELAGE_INERTIA = 3: real_parameter("fuselage.inertia", "Fuselage moment of inertia about its centre", Fixed, real("kg.m2", None).with_min(0.0), 0.225, fuselage.inertia);
+    LEG_LENGTH = 10: real_parameter("leg.length", "Length l of each flexible link", Fixed, real("m", MM).with_min(0.0), 0.25, leg.length);
+    LEG_THICKNESS = 11: real_parameter("leg.thickness", "Thickness t of each link in the bending plane", Fixed, real("m", MM).with_min(0.0), 0.0025, leg.thickness);
+    LEG_WIDTH = 12: real_parameter("leg.width", "Width w of each link", Fixed, real("m", MM).with_min(0.0), 0.02, leg.width);
+    LEG_LINKS = 13: integer_parameter("leg.links", "Number n of identical parallel links per leg (>= 1), merged into one composite beam", Fixed, Kind::INTEGER.with_min(1.0), 2, leg.links);
+    LEG_YOUNGS_MODULUS = 14: real_parameter("leg.youngsModulus", "Young's modulus E of the link material (Ti-13 default)", Fixed, real("Pa", Some("GPa")).with_min(0.0), 114e9, leg.youngs_modulus);
+    LEG_DENSITY = 15: real_parameter("leg.density", "Density of the link material", Fixed, real("kg/m3", None).with_min(0.0), 4820.0, leg.density);
+    LEG_YIELD_STRENGTH = 16: real_parameter("leg.yieldStrength", "Yield strength of the link material", Fixed, real("Pa", Some("MPa")).with_min(0.0), 1170e6, leg.yield_strength);
+    LEG_SAFETY_FACTOR = 17: real_parameter("leg.safetyFactor", "Safety factor: allowable stress = yield strength / safety factor", Fixed, real("1", None).with_min(0.0), 1.0, leg.safety_factor);
+    LEG_DAMPING_RATIO = 18: real_parameter("leg.dampingRatio", "Damping ratio of the first leg mode (stiffness-proportional damping; 0 = undamped)", Fixed, real("1", None).with_min(0.0), 0.01, leg.damping_ratio);
+    LEG_ATTACH_ANGLE = 19: real_parameter("leg.attachAngle", "Angle of the leg roots below the body x-axis (0 = paper geometry)", Fixed, real("rad", DEG), 0.0, leg.attach_angle);
+    LEG_SPLAY_ANGLE = 20: real_parameter("leg.splayAngle", "Angle of the undeformed legs below the body x-axis (0 = horizontal legs)", Fixed, real("rad", DEG), 0.0, leg.splay_angle);
+    GRAVITY = 30: real_parameter("environment.gravity", "Gravitational acceleration, acting along -y", Fixed, real("m/s2", None), 9.81, gravity);
+    NONLINEAR = 31: boolean_parameter("model.nonlinear", "true: full FFRF model; false: the paper's linear model (constant inertia, no velocity-quadratic terms)", Fixed, true, nonlinear);
+    HOLD_ROLL = 32: boolean_parameter("model.holdRoll", "Test-rig mode: lock the fuselage roll at init.roll so only the legs move", Fixed, false, hold_roll);
+    INIT_ROLL = 40: real_parameter("init.roll", "Initial fuselage roll angle (counter-clockwise positive)", Fixed, real("rad", DEG), 0.0, init.roll);
+    INIT_ROLL_RATE = 41: real_parameter("init.rollRate", "Initial fuselage roll rate", Fixed, real("rad/s", Some("deg/s")), 0.0, init.roll_rate);
+    INIT_LEG_R_Q1 = 42: real_parameter("init.legR.q1", "Initial right-leg Ritz coordinate q1 (the (x/l)^2 shape)", Fixed, real("m", MM), 7.5e-3, init.leg_r[0]);
+    INIT_LEG_R_Q2 = 43: real_parameter("init.legR.q2", "Initial right-leg Ritz coordinate q2 (the (x/l)^3 shape)", Fixed, real("m", MM), -2.5e-3, init.leg_r[1]);
+    INIT_LEG_L_Q1 = 44: real_parameter("init.legL.q1", "Initial left-leg Ritz coordinate q1 (along the left leg's normal, which points down)", Fixed, real("m", MM), -7.5e-3, init.leg_l[0]);
+    INIT_LEG_L_Q2 = 45: real_parameter("init.legL.q2", "Initial left-leg Ritz coordinate q2", Fixed, real("m", MM), 2.5e-3, init.leg_l[1]);
+    REFERENCE_SOURCE = 50: integer_parameter_via("reference.source", "Desired-roll source: 1 sinusoid (the paper's a sin(2 pi f t)), 2 deck (the inputs deck.roll, deck.rollRate, deck.rollAcceleration)", Fixed, Kind::INTEGER.with_min(1.0).with_max(2.0), 1, ReferenceSource::index, ReferenceSource::from_index, reference.source);
+    REFERENCE_AMPLITUDE = 51: real_parameter("reference.amplitude", "Amplitude a of the sinusoidal desired roll", Tunable, real("rad", DEG), 0.17453292519943295, reference.amplitude);
+    REFERENCE_FREQUENCY = 52: real_parameter("reference.frequency", "Frequency f of the sinusoidal desired roll (>= 0)", Tunable, real("Hz", None).with_min(0.0), 0.2, reference.frequency);
+    CONTROLLER_LAMBDA = 60: real_parameter("controller.lambda", "Reference-velocity gain lambda (>= 0)", Tunable, real("1/s", None).with_min(0.0), 4.0, controller.lambda);
+    CONTROLLER_KD = 61: real_parameter("controller.kd", "Derivative gain K_D (>= 0)", Tunable, real("N.m.s/rad", None).with_min(0.0), 5.0, controller.kd);
+    CONTROLLER_KP = 62: real_parameter("controller.kp", "Proportional gain K_P (>= 0; 0 = pure reference-velocity form)", Tunable, real("N.m/rad", None).with_min(0.0), 0.0, controller.kp);
+    CONTROLLER_TORQUE_LIMIT = 63: real_parameter("controller.torqueLimit", "Symmetric saturation of the control torque (>= 0)", Tunable, real("N.m", None).with_min(0.0), 100.0, controller.torque_limit);
+    SOLVER_RELATIVE_TOLERANCE = 70: real_parameter("solver.relativeTolerance", "Relative tolerance of the integrator's local error (fmi2SetupExperiment's tolerance overrides it)", Tunable, real("1", None).with_min(0.0).with_max(1.0), 1e-8, solver.relative_tolerance);
+    SOLVER_ABSOLUTE_TOLERANCE = 71: real_parameter("solver.absoluteTolerance", "Absolute tolerance of the local error, in state units (rad, m, rad/s, m/s)", Tunable, real("1", None).with_min(0.0), 1e-8, solver.absolute_tolerance);
+    SOLVER_MAX_STEP = 72: real_parameter("solver.maxStep", "Largest internal integration step", Tunable, real("s", None).with_min(0.0), 0.1, solver.max_step);
+    DECK_ROLL = 100: input("deck.roll", "Desired roll when reference.source = deck (FlexGear frame: = -ship roll)", real("rad", DEG), deck_roll);
+    DECK_ROLL_RATE = 101: input("deck.rollRate", "Rate of deck.roll", real("rad/s", Some("deg/s")), deck_roll_rate);
+    DECK_ROLL_ACCELERATION = 102: input("deck.rollAcceleration", "Acceleration of deck.roll", real("rad/s2", None), deck_roll_acceleration);
+    DISTURBANCE_TORQUE = 103: input("disturbance.torque", "External torque on the fuselage, counter-clockwise positive", real("N.m", None), disturbance_torque);
+    ROLL = 200: output("fuselage.roll", "Fuselage roll angle theta (counter-clockwise positive)", real("rad", DEG), roll);
+    ROLL_RATE = 201: output("fuselage.rollRate", "Fuselage roll rate", real("rad/s", Some("deg/s")), roll_rate);
+    ROLL_ACCELERATION = 202: output("fuselage.rollAcceleration", "Fuselage roll acceleration", real("rad/s2", None), roll_acceleration);
+    REFERENCE_ROLL = 203: output("reference.roll", "Desired roll theta_d", real("rad", DEG), reference_roll);
+    REFERENCE_ROLL_RATE = 204: output("reference.rollRate", "Desired roll rate", real("rad/s", Some("deg/s")), reference_rate);
+    CONTROL_TORQUE = 205: output("control.torque", "Saturated control torque u on the fuselage", real("N.m", None), control_torque);
+    CONTROL_ERROR = 206: output("control.error", "Tracking error theta - theta_d", real("rad", DEG), control_error);
+    LEG_R_Q1 = 210: output("legR.q1", "Right-leg Ritz coordinate q1", real("m", MM), legs[0].q[0]);
+    LEG_R_Q2 = 211: output("legR.q2", "Right-leg Ritz coordinate q2", real("m", MM), legs[0].q[1]);
+    LEG_R_Q1RATE = 212: output("legR.q1Rate", "Rate of legR.q1", real("m/s", None), legs[0].q_rate[0]);
+    LEG_R_Q2RATE = 213: output("legR.q2Rate", "Rate of legR.q2", real("m/s", None), legs[0].q_rate[1]);
+    LEG_R_TIP_DEFLECTION = 214: output("legR.tipDeflection", "Right tip deflection along the leg normal (up for the paper geometry)", real("m", MM), legs[0].tip_deflection);
+    LEG_R_TIP_SLOPE = 215: output("legR.tipSlope", "Right tip slope relative to the undeformed leg", real("rad", DEG), legs[0].tip_slope);
+    LEG_R_ROOT_MOMENT = 216: output("legR.rootMoment", "Bending moment at the right leg's root (whole leg)", real("N.m", None), legs[0].root_moment);
+    LEG_R_ROOT_STRESS = 217: output("legR.rootStress", "Bending stress at the right leg's root (each link)", real("Pa", Some("MPa")), legs[0].root_stress);
+    LEG_R_STRESS_RATIO = 218: output("legR.stressRatio", "Right root stress over the allowable stress (>= 1 means yield)", real("1", None), legs[0].stress_ratio);
+    LEG_L_Q1 = 220: output("legL.q1", "Left-leg Ritz coordinate q1", real("m", MM), legs[1].q[0]);
+    LEG_L_Q2 = 221: output("legL.q2", "Left-leg Ritz coordinate q2", real("m", MM), legs[1].q[1]);
+    LEG_L_Q1RATE = 222: output("legL.q1Rate", "Rate of legL.q1", real("m/s", None), legs[1].q_rate[0]);
+    LEG_L_Q2RATE = 223: output("legL.q2Rate", "Rate of legL.q2", real("m/s", None), legs[1].q_rate[1]);
+    LEG_L_TIP_DEFLECTION = 224: output("legL.tipDeflection", "Left tip deflection along the leg normal (down for the paper geometry)", real("m", MM), legs[1].tip_deflection);
+    LEG_L_TIP_SLOPE = 225: output("legL.tipSlope", "Left tip slope relative to the undeformed leg", real("rad", DEG), legs[1].tip_slope);
+    LEG_L_ROOT_MOMENT = 226: output("legL.rootMoment", "Bending moment at the left leg's root (whole leg)", real("N.m", None), legs[1].root_moment);
+    LEG_L_ROOT_STRESS = 227: output("legL.rootStress", "Bending stress at the left leg's root (each link)", real("Pa", Some("MPa")), legs[1].root_stress);
+    LEG_L_STRESS_RATIO = 228: output("legL.stressRatio", "Left root stress over the allowable stress (>= 1 means yield)", real("1", None), legs[1].stress_ratio);
+    ENERGY_KINETIC = 230: output("energy.kinetic", "Kinetic energy T of fuselage and legs", real("J", None), kinetic_energy);
+    ENERGY_POTENTIAL = 231: output("energy.potential", "Elastic energy plus the legs' gravity potential (from the centre's height)", real("J", None), potential_energy);
+    ENERGY_TOTAL = 232: output("energy.total", "energy.kinetic + energy.potential", real("J", None), total_energy);
+    ANGULAR_MOMENTUM = 233: output("angularMomentum", "Angular momentum about the fuselage centre", real("kg.m2/s", None), angular_momentum);
+    POWER_INPUT = 234: output("power.input", "Power of control and disturbance torques, (u + tau) * rollRate", real("W", None), input_power);
+    POWER_DISSIPATED = 235: output("power.dissipated", "Power dissipated by structural damping in the legs", real("W", None), dissipated_power);
+    GRAVITY_TORQUE = 236: output("gravity.torque", "Torque of gravity on the legs about the centre", real("N.m", None), gravity_torque);
+    GEAR_TOTAL_INERTIA = 300: calculated("gear.totalInertia", "J = fuselage inertia + undeformed legs about the centre (the controller's inertia)", real("kg.m2", None), FlexGearFmu::gear_total_inertia);
+    LEG_NATURAL_FREQUENCY = 301: calculated("leg.naturalFrequency", "First natural frequency of the clamped leg (Ritz)", real("Hz", None), FlexGearFmu::leg_natural_frequency);
+    LEG_MASS = 302: calculated("leg.mass", "Mass of one leg (all its links)", real("kg", None), FlexGearFmu::leg_mass);
+    LEG_MAX_TIP_SLOPE = 303: calculated("leg.maxTipSlope", "Stress-limited tip slope of a link under a pure end moment (paper Eq. 23)", real("rad", DEG), FlexGearFmu::leg_max_tip_slope);
+    GEAR_MAX_GROUND_ANGLE = 304: calculated("gear.maxGroundAngle", "Largest ground angle the legs reach at leg.maxTipSlope (PRB 1R, rigid offset = leg.length)", real("rad", DEG), FlexGearFmu::gear_max_ground_angle);
+}
 
 const fn unit(
     name: &'static str,
@@ -399,22 +258,6 @@ pub static UNITS: &[UnitDefinition] = &[
     unit("s", BaseUnit { s: 1, ..ONE }, &[]),
 ];
 
-/// `reference.source`.
-pub static ENUMERATIONS: &[EnumerationType] = &[EnumerationType {
-    name: "ReferenceSource",
-    description: "Where the controller's desired roll comes from",
-    items: &[
-        EnumerationItem {
-            name: "sinusoid",
-            description: "a sin(2 pi f t), the paper's test",
-        },
-        EnumerationItem {
-            name: "deck",
-            description: "the inputs deck.roll, deck.rollRate, deck.rollAcceleration",
-        },
-    ],
-}];
-
 /// Everything `modelDescription.xml` says about FlexGear.
 pub static MODEL_INFO: ModelInfo = ModelInfo {
     model_name: "FlexGear",
@@ -426,18 +269,9 @@ pub static MODEL_INFO: ModelInfo = ModelInfo {
     license: "MIT",
     generation_tool: "flexgear build-fmu",
     units: UNITS,
-    enumerations: ENUMERATIONS,
+    enumerations: &[],
     log_categories: STANDARD_LOG_CATEGORIES,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 0.001, tolerance: None },
-    capabilities: CoSimulationCapabilities {
-        can_handle_variable_communication_step_size: true,
-        can_interpolate_inputs: true,
-        max_output_derivative_order: 0,
-        can_get_and_set_fmu_state: true,
-        can_serialize_fmu_state: true,
-        provides_directional_derivative: false,
-        can_be_instantiated_only_once_per_process: false,
-        can_not_use_memory_management_functions: true,
-    },
+    capabilities: CoSimulationCapabilities::STANDARD,
     variables: VARIABLES,
 };

@@ -6,7 +6,6 @@ use fmi2_testing::session;
 use flexgear::model::Params;
 use flexgear::simulation::Simulation;
 use fmi2_export::entry as e;
-use fmi2_export::guid::guid;
 use fmi2_export::types::fmi2Status;
 use fmi2_export::variable::*;
 use std::collections::HashSet;
@@ -16,13 +15,20 @@ use FlexGear::FlexGearFmu;
 
 type Session = session::Session<FlexGearFmu>;
 
+/// The value-reference blocks of the table (its module documentation):
+/// parameters below 100, inputs from 100, outputs from 200, calculated
+/// parameters from 300.
+const FIRST_INPUT: u32 = 100;
+const FIRST_OUTPUT: u32 = 200;
+const FIRST_CALCULATED: u32 = 300;
+
 #[test]
 fn value_references_lie_in_the_block_of_their_causality() {
     for v in VARIABLES {
         let block = match v.vr {
-            r if r < vr::FIRST_INPUT => Causality::Parameter,
-            r if r < vr::FIRST_OUTPUT => Causality::Input,
-            r if r < vr::FIRST_CALCULATED => Causality::Output,
+            r if r < FIRST_INPUT => Causality::Parameter,
+            r if r < FIRST_OUTPUT => Causality::Input,
+            r if r < FIRST_CALCULATED => Causality::Output,
             _ => Causality::CalculatedParameter,
         };
         assert_eq!(v.causality, block, "{} (vr {})", v.name, v.vr);
@@ -289,7 +295,7 @@ fn the_fmu_reproduces_the_simulation_bit_for_bit() {
     }
     assert_eq!(roll, sim.state().q[0]);
     assert_eq!(
-        s.get_real(vr::LEG_R_FIRST + 8).1,
+        s.get_real(vr::LEG_R_STRESS_RATIO).1,
         sim.outputs().unwrap().legs[0].stress_ratio
     );
 }
@@ -321,12 +327,20 @@ fn fixed_parameters_outputs_and_calculated_parameters_are_guarded() {
 #[test]
 fn every_validation_rule_reaches_the_importer_with_its_message() {
     let cases: &[(u32, f64, &str)] = &[
-        (vr::LEG_LENGTH, -1.0, "leg.length must be > 0, got -1"),
+        // Below the table's `min`: refused by the layer, from the table.
+        (
+            vr::LEG_LENGTH,
+            -1.0,
+            "leg.length = -1 is below its minimum 0",
+        ),
+        // At the inclusive `min` 0 of a positive quantity: refused by the
+        // model's own rule.
+        (vr::LEG_LENGTH, 0.0, "leg.length must be > 0, got 0"),
         (vr::LEG_THICKNESS, 0.0, "leg.thickness must be > 0, got 0"),
         (
             vr::FUSELAGE_INERTIA,
             -0.2,
-            "fuselage.inertia must be > 0, got -0.2",
+            "fuselage.inertia = -0.2 is below its minimum 0",
         ),
         (
             vr::LEG_SAFETY_FACTOR,
@@ -336,22 +350,27 @@ fn every_validation_rule_reaches_the_importer_with_its_message() {
         (
             vr::LEG_DAMPING_RATIO,
             -0.01,
-            "leg.dampingRatio must be >= 0, got -0.01",
+            "leg.dampingRatio = -0.01 is below its minimum 0",
         ),
         (
             vr::CONTROLLER_KD,
             -5.0,
-            "controller.kd must be >= 0, got -5",
+            "controller.kd = -5 is below its minimum 0",
         ),
         (
             vr::CONTROLLER_TORQUE_LIMIT,
             -1.0,
-            "controller.torqueLimit must be >= 0, got -1",
+            "controller.torqueLimit = -1 is below its minimum 0",
         ),
         (
             vr::SOLVER_RELATIVE_TOLERANCE,
             2.0,
-            "solver.relativeTolerance must be < 1, got 2",
+            "solver.relativeTolerance = 2 is above its maximum 1",
+        ),
+        (
+            vr::SOLVER_RELATIVE_TOLERANCE,
+            1.0,
+            "solver.relativeTolerance must be < 1, got 1",
         ),
         (
             vr::SOLVER_MAX_STEP,
@@ -533,16 +552,12 @@ fn readme_table() -> String {
             Kind::Real { unit: Some(u), .. } => u.to_string(),
             Kind::Integer { .. } => "Integer".into(),
             Kind::Boolean => "Boolean".into(),
-            Kind::Enumeration { type_name } => type_name.to_string(),
             _ => String::new(),
         };
         let start = match v.start {
             Some(Start::Real(x)) => format!("{x}"),
             Some(Start::Integer(x)) => format!("{x}"),
             Some(Start::Boolean(x)) => format!("{x}"),
-            Some(Start::Enumeration(x)) => MODEL_INFO.enumerations[0].items[(x - 1) as usize]
-                .name
-                .to_string(),
             _ => String::new(),
         };
         let causality = format!("{:?}", v.causality);

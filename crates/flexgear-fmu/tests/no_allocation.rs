@@ -18,7 +18,7 @@ fn set_step_and_get_allocate_nothing() {
     let outputs = [
         vr::ROLL,
         vr::CONTROL_ERROR,
-        vr::LEG_R_FIRST + 8,
+        vr::LEG_R_STRESS_RATIO,
         vr::ENERGY_TOTAL,
     ];
     let mut values = [0.0; 4];

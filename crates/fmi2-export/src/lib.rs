@@ -20,6 +20,7 @@
 //! | [`guid`] | the GUID: a hash of the interface |
 //! | [`types`] | the C types of the FMI 2.0 headers |
 //! | [`variable`] | the metadata types of the one variable table |
+//! | [`table`] | [`variable_table!`]: each variable written once, with where it lives |
 //!
 //! No global or thread-local state: everything lives in the instance, so any
 //! number of instances run at once in any threads.
@@ -35,6 +36,7 @@ pub mod instance;
 pub mod logger;
 pub mod model;
 pub mod state;
+pub mod table;
 pub mod types;
 pub mod variable;
 

@@ -10,37 +10,91 @@
 
 use std::fmt;
 
-use super::variable::{ModelInfo, ValueReference};
+use super::fmu_state::{Decoder, Encoder};
+use super::table::Place;
+use super::variable::{Causality, ModelInfo, ValueReference};
 
 /// An FMU model behind the generic FMI 2.0 Co-Simulation layer.
 ///
 /// `Clone` is the FMU state (`fmi2GetFMUstate` clones the model); `Send`
-/// because importers move instances between threads.
+/// because importers move instances between threads. A model written with
+/// [`variable_table!`](crate::variable_table) implements [`Fmi2Model::info`],
+/// [`Fmi2Model::places`], [`Fmi2Model::new`], [`Fmi2Model::do_step`],
+/// [`Fmi2Model::time`] and its state codec; the rest has defaults that
+/// dispatch through the table or do nothing.
 pub trait Fmi2Model: Clone + Send + 'static {
     /// The one variable table, sorted by value reference.
     fn info() -> &'static ModelInfo;
+
+    /// Where each variable of [`ModelInfo::variables`] lives, in the same
+    /// order (the `PLACES` of [`variable_table!`](crate::variable_table)).
+    /// Empty for a model that overrides every getter and setter and its
+    /// FMU-state codec.
+    fn places() -> &'static [Place<Self>] {
+        &[]
+    }
 
     /// A fresh instance holding every start value (`fmi2Instantiate`,
     /// `fmi2Reset`).
     fn new() -> Self;
 
     /// The value of a Real variable.
-    fn get_real(&self, vr: ValueReference) -> Result<f64, ModelError>;
+    fn get_real(&self, vr: ValueReference) -> Result<f64, ModelError> {
+        match place::<Self>(vr)? {
+            Place::Real { get, .. } => get(self),
+            Place::Input { get, .. } => Ok(get(self)),
+            _ => Err(wrong_type(vr, "Real")),
+        }
+    }
     /// The value of an Integer or Enumeration variable.
-    fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError>;
+    fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError> {
+        match place::<Self>(vr)? {
+            Place::Integer { get, .. } => Ok(get(self)),
+            _ => Err(wrong_type(vr, "Integer")),
+        }
+    }
     /// The value of a Boolean variable.
-    fn get_boolean(&self, vr: ValueReference) -> Result<bool, ModelError>;
-    /// The value of a String variable.
-    fn get_string(&self, vr: ValueReference) -> Result<&str, ModelError>;
+    fn get_boolean(&self, vr: ValueReference) -> Result<bool, ModelError> {
+        match place::<Self>(vr)? {
+            Place::Boolean { get, .. } => get(self),
+            _ => Err(wrong_type(vr, "Boolean")),
+        }
+    }
+    /// The value of a String variable (no table row holds one).
+    fn get_string(&self, vr: ValueReference) -> Result<&str, ModelError> {
+        Err(wrong_type(vr, "String"))
+    }
 
     /// Sets a Real; `value` is finite and within the table's bounds.
-    fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), ModelError>;
+    fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), ModelError> {
+        match place::<Self>(vr)? {
+            Place::Real { set: Some(set), .. } => set(self, value),
+            Place::Input { set, .. } => {
+                set(self, value);
+                Ok(())
+            }
+            _ => Err(wrong_type(vr, "settable Real")),
+        }
+    }
     /// Sets an Integer (within bounds) or Enumeration (a valid item).
-    fn set_integer(&mut self, vr: ValueReference, value: i32) -> Result<(), ModelError>;
+    fn set_integer(&mut self, vr: ValueReference, value: i32) -> Result<(), ModelError> {
+        match place::<Self>(vr)? {
+            Place::Integer { set, .. } => set(self, value),
+            _ => Err(wrong_type(vr, "settable Integer")),
+        }
+    }
     /// Sets a Boolean.
-    fn set_boolean(&mut self, vr: ValueReference, value: bool) -> Result<(), ModelError>;
-    /// Sets a String (valid UTF-8).
-    fn set_string(&mut self, vr: ValueReference, value: &str) -> Result<(), ModelError>;
+    fn set_boolean(&mut self, vr: ValueReference, value: bool) -> Result<(), ModelError> {
+        match place::<Self>(vr)? {
+            Place::Boolean { set: Some(set), .. } => set(self, value),
+            _ => Err(wrong_type(vr, "settable Boolean")),
+        }
+    }
+    /// Sets a String (valid UTF-8; no table row holds one).
+    fn set_string(&mut self, vr: ValueReference, value: &str) -> Result<(), ModelError> {
+        let _ = value;
+        Err(wrong_type(vr, "settable String"))
+    }
 
     /// Stores the `order`-th time derivative of the Real input `vr`, valid
     /// from the current communication point; the model extrapolates the
@@ -52,12 +106,30 @@ pub trait Fmi2Model: Clone + Send + 'static {
         vr: ValueReference,
         order: i32,
         value: f64,
-    ) -> Result<(), ModelError>;
+    ) -> Result<(), ModelError> {
+        let _ = order;
+        match place::<Self>(vr)? {
+            Place::Input { set_slope, .. } => {
+                set_slope(self, value);
+                Ok(())
+            }
+            _ => Err(wrong_type(vr, "continuous input")),
+        }
+    }
 
     /// The `order`-th time derivative of the Real output `vr` at the current
-    /// time; called only with `1 <= order <= maxOutputDerivativeOrder`.
-    fn get_real_output_derivative(&self, vr: ValueReference, order: i32)
-        -> Result<f64, ModelError>;
+    /// time; called only with `1 <= order <= maxOutputDerivativeOrder`, so
+    /// a model declaring 0 never sees it.
+    fn get_real_output_derivative(
+        &self,
+        vr: ValueReference,
+        order: i32,
+    ) -> Result<f64, ModelError> {
+        Err(ModelError::new(format!(
+            "{} provides no output derivative of order {order} of vr {vr}",
+            Self::info().model_identifier
+        )))
+    }
 
     /// `fmi2SetupExperiment`: the relative tolerance (when the importer
     /// defines one; positive and finite), the start time (finite) and the stop
@@ -71,12 +143,16 @@ pub trait Fmi2Model: Clone + Send + 'static {
     ) -> Result<(), ModelError>;
 
     /// `fmi2EnterInitializationMode`.
-    fn enter_initialization_mode(&mut self) -> Result<(), ModelError>;
+    fn enter_initialization_mode(&mut self) -> Result<(), ModelError> {
+        Ok(())
+    }
 
     /// `fmi2ExitInitializationMode`: check parameter consistency here (the
     /// message names the parameter, the rule and the value) and compute the
     /// initial outputs.
-    fn exit_initialization_mode(&mut self) -> Result<(), ModelError>;
+    fn exit_initialization_mode(&mut self) -> Result<(), ModelError> {
+        Ok(())
+    }
 
     /// Advances from `current_communication_point` (equal to [`Self::time`]
     /// within the layer's tolerance: use it as the time base) to exactly
@@ -88,14 +164,94 @@ pub trait Fmi2Model: Clone + Send + 'static {
     fn time(&self) -> f64;
 
     /// Appends a pointer-free encoding of everything that affects future
-    /// outputs (see [`super::fmu_state::Encoder`]). The layer wraps it with
-    /// version, identity, length and checksum.
-    fn serialize(&self, out: &mut Vec<u8>);
+    /// outputs. The default writes every parameter in table order, then
+    /// [`Self::serialize_state`]; the layer wraps the bytes with version,
+    /// identity, length and checksum.
+    fn serialize(&self, out: &mut Vec<u8>) {
+        let mut e = Encoder::new(out);
+        encode_parameters(self, &mut e);
+        self.serialize_state(&mut e);
+    }
 
     /// Rebuilds a model from the bytes of [`Self::serialize`]; must consume
-    /// them exactly (see [`super::fmu_state::Decoder::finish`]) and refuse
-    /// anything else with an error, never panic.
-    fn deserialize(bytes: &[u8]) -> Result<Self, ModelError>;
+    /// them exactly and refuse anything else with an error, never panic.
+    /// The default reads the parameters in table order into a fresh model,
+    /// then [`Self::deserialize_state`].
+    fn deserialize(bytes: &[u8]) -> Result<Self, ModelError> {
+        let mut d = Decoder::new(bytes);
+        let mut model = Self::new();
+        decode_parameters(&mut model, &mut d)?;
+        model.deserialize_state(&mut d)?;
+        d.finish()?;
+        Ok(model)
+    }
+
+    /// Writes what is not a parameter: time, states, inputs with their
+    /// slopes, integrator memory (for the default [`Self::serialize`]).
+    fn serialize_state(&self, e: &mut Encoder<'_>) {
+        let _ = e;
+    }
+
+    /// Reads what [`Self::serialize_state`] wrote into a model whose
+    /// parameters are already restored.
+    fn deserialize_state(&mut self, d: &mut Decoder<'_>) -> Result<(), ModelError> {
+        let _ = d;
+        Ok(())
+    }
+}
+
+/// The place of `vr` in `M`'s table.
+fn place<M: Fmi2Model>(vr: ValueReference) -> Result<&'static Place<M>, ModelError> {
+    M::info()
+        .variables
+        .binary_search_by_key(&vr, |v| v.vr)
+        .ok()
+        .and_then(|index| M::places().get(index))
+        .ok_or_else(|| {
+            ModelError::new(format!(
+                "{} has no variable with value reference {vr}",
+                M::info().model_identifier
+            ))
+        })
+}
+
+fn wrong_type(vr: ValueReference, what: &str) -> ModelError {
+    ModelError::new(format!("value reference {vr} is not a {what} variable"))
+}
+
+/// Every parameter of `model`, in table order, by its type.
+fn encode_parameters<M: Fmi2Model>(model: &M, e: &mut Encoder<'_>) {
+    for place in parameter_places::<M>() {
+        match place {
+            Place::Real { get, .. } => e.f64(get(model).unwrap_or(f64::NAN)),
+            Place::Integer { get, .. } => e.u32(get(model) as u32),
+            Place::Boolean { get, .. } => e.bool(get(model).unwrap_or(false)),
+            Place::Input { .. } => {}
+        }
+    }
+}
+
+/// Reads what [`encode_parameters`] wrote and sets each parameter.
+fn decode_parameters<M: Fmi2Model>(model: &mut M, d: &mut Decoder<'_>) -> Result<(), ModelError> {
+    for place in parameter_places::<M>() {
+        match place {
+            Place::Real { set: Some(set), .. } => set(model, d.f64()?)?,
+            Place::Integer { set, .. } => set(model, d.u32()? as i32)?,
+            Place::Boolean { set: Some(set), .. } => set(model, d.bool()?)?,
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+/// The places of the variables with causality `parameter`, in table order.
+fn parameter_places<M: Fmi2Model>() -> impl Iterator<Item = &'static Place<M>> {
+    M::info()
+        .variables
+        .iter()
+        .zip(M::places())
+        .filter(|(v, _)| v.causality == Causality::Parameter)
+        .map(|(_, place)| place)
 }
 
 /// A refusal by the model: the message names the variable, the rule and the

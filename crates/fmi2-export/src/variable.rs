@@ -67,6 +67,61 @@ pub enum Kind {
 }
 
 impl Kind {
+    /// A Real or Integer with this `min` (FMI 2.0 bounds are inclusive; a
+    /// rule `> 0` is written `min = 0` here and refused at 0 by the model).
+    pub const fn with_min(self, bound: f64) -> Kind {
+        match self {
+            Kind::Real {
+                unit,
+                display_unit,
+                max,
+                derivative_of,
+                ..
+            } => Kind::Real {
+                unit,
+                display_unit,
+                min: Some(bound),
+                max,
+                derivative_of,
+            },
+            Kind::Integer { max, .. } => Kind::Integer {
+                min: Some(bound as i32),
+                max,
+            },
+            other => other,
+        }
+    }
+
+    /// A Real or Integer with this `max`.
+    pub const fn with_max(self, bound: f64) -> Kind {
+        match self {
+            Kind::Real {
+                unit,
+                display_unit,
+                min,
+                derivative_of,
+                ..
+            } => Kind::Real {
+                unit,
+                display_unit,
+                min,
+                max: Some(bound),
+                derivative_of,
+            },
+            Kind::Integer { min, .. } => Kind::Integer {
+                min,
+                max: Some(bound as i32),
+            },
+            other => other,
+        }
+    }
+
+    /// An Integer without bounds.
+    pub const INTEGER: Kind = Kind::Integer {
+        min: None,
+        max: None,
+    };
+
     /// A Real with a unit (and display unit), no bounds, no `derivative`.
     pub const fn real(unit: &'static str, display_unit: Option<&'static str>) -> Kind {
         Kind::Real {
@@ -275,6 +330,22 @@ pub struct CoSimulationCapabilities {
     pub provides_directional_derivative: bool,
     pub can_be_instantiated_only_once_per_process: bool,
     pub can_not_use_memory_management_functions: bool,
+}
+
+impl CoSimulationCapabilities {
+    /// What every FMU of this layer offers: variable steps, FMU state get,
+    /// set and serialize, several instances per process, first-order input
+    /// interpolation; no output derivatives, no directional derivatives.
+    pub const STANDARD: CoSimulationCapabilities = CoSimulationCapabilities {
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: true,
+        max_output_derivative_order: 0,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+    };
 }
 
 /// Everything `modelDescription.xml` says about one FMU.

@@ -1,7 +1,11 @@
 //! An instance behind the generic C entry points, for in-process tests of
 //! any FMU of the project (the Probe test model, FlexGear).
+//!
+//! The FMU-state methods take the `fmi2FMUstate` handles as the C API does,
+//! raw, so that tests can also pass wrong ones: checking them is the job of
+//! the layer under test, hence the lint allowance below.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
-#![allow(dead_code)] // each test binary uses the calls it needs
 
 use crate::log_capture::{LogCapture, LogRecord};
 use fmi2_export::entry as e;
@@ -21,6 +25,12 @@ pub struct Session<M: Fmi2Model> {
 
 pub fn cstring(s: &str) -> CString {
     CString::new(s).unwrap()
+}
+
+impl<M: Fmi2Model> Default for Session<M> {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 impl<M: Fmi2Model> Session<M> {

@@ -3,7 +3,7 @@
 //! `dx/dt = -k·x + u(t)`, `x(t0) = x0`, integrated exactly. It is the
 //! benchmark baseline FlexGear's per-step cost is compared with (the same
 //! generic FMI 2.0 layer around almost no physics) and a test model of that
-//! layer (`flexgear::fmi2`).
+//! layer (`fmi2-export`).
 //!
 //! Within a communication step from `t` the input is extrapolated linearly
 //! with the derivative given by `fmi2SetRealInputDerivatives`:
@@ -21,92 +21,23 @@
 
 use fmi2_export::fmu_state::{Decoder, Encoder};
 use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
+use fmi2_export::table::Place;
 use fmi2_export::variable::*;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 
-/// Value references of the variable table.
-pub mod vr {
-    use fmi2_export::variable::ValueReference;
+fmi2_export::variable_table! {
+    model = Baseline;
     /// `x`, the state (output).
-    pub const X: ValueReference = 1;
+    X = 1: output("x", "State x, decaying at rate k towards u/k", Kind::real("1", None), x);
     /// `der(x)` (output).
-    pub const DER_X: ValueReference = 2;
+    DER_X = 2: output("der(x)", "Time derivative of x, -k*x + u", Kind::Real { unit: Some("1/s"), display_unit: None, min: None, max: None, derivative_of: Some(1) }, der_x);
     /// `u`, the input.
-    pub const U: ValueReference = 3;
+    U = 3: input("u", "Input u driving x", Kind::real("1/s", None), u);
     /// `k`, the decay rate (tunable parameter).
-    pub const K: ValueReference = 4;
+    K = 4: real_parameter("k", "Decay rate k (> 0); may change between steps", Tunable, Kind::real("1/s", None).with_min(0.0), 1.0, k);
     /// `x0`, the initial state (fixed parameter).
-    pub const X0: ValueReference = 5;
+    X0 = 5: real_parameter("x0", "Initial value of x", Fixed, Kind::real("1", None), 1.0, x0);
 }
-
-const fn real(unit: &'static str, min: Option<f64>) -> Kind {
-    Kind::Real {
-        unit: Some(unit),
-        display_unit: None,
-        min,
-        max: None,
-        derivative_of: None,
-    }
-}
-
-static VARIABLES: [Variable; 5] = [
-    Variable {
-        vr: vr::X,
-        name: "x",
-        description: "State x, decaying at rate k towards u/k",
-        kind: real("1", None),
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: None,
-        start: None,
-    },
-    Variable {
-        vr: vr::DER_X,
-        name: "der(x)",
-        description: "Time derivative of x, -k*x + u",
-        kind: Kind::Real {
-            unit: Some("1/s"),
-            display_unit: None,
-            min: None,
-            max: None,
-            derivative_of: Some(vr::X),
-        },
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: None,
-        start: None,
-    },
-    Variable {
-        vr: vr::U,
-        name: "u",
-        description: "Input u driving x",
-        kind: real("1/s", None),
-        causality: Causality::Input,
-        variability: Variability::Continuous,
-        initial: None,
-        start: Some(Start::Real(0.0)),
-    },
-    Variable {
-        vr: vr::K,
-        name: "k",
-        description: "Decay rate k (> 0); may change between steps",
-        kind: real("1/s", None),
-        causality: Causality::Parameter,
-        variability: Variability::Tunable,
-        initial: Some(Initial::Exact),
-        start: Some(Start::Real(1.0)),
-    },
-    Variable {
-        vr: vr::X0,
-        name: "x0",
-        description: "Initial value of x",
-        kind: real("1", None),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        start: Some(Start::Real(1.0)),
-    },
-];
 
 static UNITS: [UnitDefinition; 2] = [
     UnitDefinition {
@@ -143,40 +74,110 @@ static INFO: ModelInfo = ModelInfo {
         tolerance: None,
     },
     capabilities: CoSimulationCapabilities {
-        can_handle_variable_communication_step_size: true,
-        can_interpolate_inputs: true,
         max_output_derivative_order: 1,
-        can_get_and_set_fmu_state: true,
-        can_serialize_fmu_state: true,
-        provides_directional_derivative: false,
-        can_be_instantiated_only_once_per_process: false,
-        can_not_use_memory_management_functions: true,
+        ..CoSimulationCapabilities::STANDARD
     },
-    variables: &VARIABLES,
+    variables: VARIABLES,
 };
+
+/// The parameters of [`Baseline`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Parameters {
+    /// Decay rate `k` \[1/s\], `> 0`.
+    pub k: f64,
+    /// Initial state `x0`.
+    pub x0: f64,
+}
+
+/// The input `u` as a line in time: `value + slope · (t - origin)`
+/// (`fmi2SetRealInputDerivatives` gives the slope).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Signal {
+    value: f64,
+    slope: f64,
+    origin: f64,
+}
+
+impl Signal {
+    fn at(&self, t: f64) -> f64 {
+        self.value + self.slope * (t - self.origin)
+    }
+}
+
+/// The inputs of [`Baseline`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    pub u: Signal,
+}
+
+/// What the outputs are read from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outputs {
+    pub x: f64,
+    pub der_x: f64,
+}
 
 /// The baseline model: its whole state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Baseline {
     time: f64,
     x: f64,
-    k: f64,
-    x0: f64,
-    /// Input value as last set, at time `input_time`.
-    u: f64,
-    /// Input derivative `du/dt` from `input_time` on.
-    du: f64,
-    input_time: f64,
+    parameters: Parameters,
+    inputs: Inputs,
 }
 
+/// The table's accessors (see [`fmi2_export::table`]).
 impl Baseline {
-    /// The extrapolated input at `t`.
-    fn input_at(&self, t: f64) -> f64 {
-        self.u + self.du * (t - self.input_time)
+    pub fn parameters(&self) -> &Parameters {
+        &self.parameters
     }
 
-    fn unknown(vr: ValueReference) -> ModelError {
-        ModelError::new(format!("Baseline has no such variable (vr {vr})"))
+    /// `k > 0`; a new `x0` restarts `x` from it.
+    pub fn change_parameters(
+        &mut self,
+        change: impl FnOnce(&mut Parameters),
+    ) -> Result<(), ModelError> {
+        let mut p = self.parameters;
+        change(&mut p);
+        if p.k <= 0.0 {
+            return Err(ModelError::new(format!("k must be > 0, got {}", p.k)));
+        }
+        if p.x0 != self.parameters.x0 {
+            self.x = p.x0;
+        }
+        self.parameters = p;
+        Ok(())
+    }
+
+    pub fn outputs(&self) -> Result<Outputs, ModelError> {
+        Ok(Outputs {
+            x: self.x,
+            der_x: -self.parameters.k * self.x + self.inputs.u.at(self.time),
+        })
+    }
+
+    pub fn input(&self, field: fn(&Inputs) -> &Signal) -> f64 {
+        field(&self.inputs).at(self.time)
+    }
+
+    /// A new input value without a derivative is held constant.
+    pub fn set_input(&mut self, field: fn(&mut Inputs) -> &mut Signal, value: f64) {
+        let origin = self.time;
+        *field(&mut self.inputs) = Signal {
+            value,
+            slope: 0.0,
+            origin,
+        };
+    }
+
+    pub fn set_input_slope(&mut self, field: fn(&mut Inputs) -> &mut Signal, slope: f64) {
+        let t = self.time;
+        let signal = field(&mut self.inputs);
+        *signal = Signal {
+            value: signal.at(t),
+            slope,
+            origin: t,
+        };
     }
 }
 
@@ -185,87 +186,24 @@ impl Fmi2Model for Baseline {
         &INFO
     }
 
+    fn places() -> &'static [Place<Self>] {
+        PLACES
+    }
+
     fn new() -> Self {
+        let t0 = INFO.default_experiment.start_time;
         Baseline {
-            time: INFO.default_experiment.start_time,
+            time: t0,
             x: 1.0,
-            k: 1.0,
-            x0: 1.0,
-            u: 0.0,
-            du: 0.0,
-            input_time: INFO.default_experiment.start_time,
+            parameters: Parameters { k: 1.0, x0: 1.0 },
+            inputs: Inputs {
+                u: Signal {
+                    value: 0.0,
+                    slope: 0.0,
+                    origin: t0,
+                },
+            },
         }
-    }
-
-    fn get_real(&self, vr: ValueReference) -> Result<f64, ModelError> {
-        match vr {
-            vr::X => Ok(self.x),
-            vr::DER_X => Ok(-self.k * self.x + self.input_at(self.time)),
-            vr::U => Ok(self.u),
-            vr::K => Ok(self.k),
-            vr::X0 => Ok(self.x0),
-            other => Err(Self::unknown(other)),
-        }
-    }
-
-    fn get_integer(&self, vr: ValueReference) -> Result<i32, ModelError> {
-        Err(Self::unknown(vr))
-    }
-
-    fn get_boolean(&self, vr: ValueReference) -> Result<bool, ModelError> {
-        Err(Self::unknown(vr))
-    }
-
-    fn get_string(&self, vr: ValueReference) -> Result<&str, ModelError> {
-        Err(Self::unknown(vr))
-    }
-
-    fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), ModelError> {
-        match vr {
-            vr::U => {
-                // A new input value without a derivative is held constant.
-                self.u = value;
-                self.du = 0.0;
-                self.input_time = self.time;
-            }
-            vr::K if value <= 0.0 => {
-                return Err(ModelError::new(format!("k = {value} must be > 0")));
-            }
-            vr::K => self.k = value,
-            vr::X0 => {
-                self.x0 = value;
-                self.x = value;
-            }
-            other => return Err(Self::unknown(other)),
-        }
-        Ok(())
-    }
-
-    fn set_integer(&mut self, vr: ValueReference, _: i32) -> Result<(), ModelError> {
-        Err(Self::unknown(vr))
-    }
-
-    fn set_boolean(&mut self, vr: ValueReference, _: bool) -> Result<(), ModelError> {
-        Err(Self::unknown(vr))
-    }
-
-    fn set_string(&mut self, vr: ValueReference, _: &str) -> Result<(), ModelError> {
-        Err(Self::unknown(vr))
-    }
-
-    fn set_real_input_derivative(
-        &mut self,
-        vr: ValueReference,
-        _order: i32,
-        value: f64,
-    ) -> Result<(), ModelError> {
-        if vr != vr::U {
-            return Err(Self::unknown(vr));
-        }
-        self.u = self.input_at(self.time);
-        self.du = value;
-        self.input_time = self.time;
-        Ok(())
     }
 
     fn get_real_output_derivative(
@@ -274,7 +212,7 @@ impl Fmi2Model for Baseline {
         _order: i32,
     ) -> Result<f64, ModelError> {
         match vr {
-            vr::X => self.get_real(vr::DER_X),
+            vr::X => Ok(self.outputs()?.der_x),
             other => Err(ModelError::new(format!(
                 "Baseline provides output derivatives of x only, not of vr {other}"
             ))),
@@ -288,24 +226,17 @@ impl Fmi2Model for Baseline {
         _stop_time: Option<f64>,
     ) -> Result<(), ModelError> {
         self.time = start_time;
-        self.input_time = start_time;
-        Ok(())
-    }
-
-    fn enter_initialization_mode(&mut self) -> Result<(), ModelError> {
-        Ok(())
-    }
-
-    fn exit_initialization_mode(&mut self) -> Result<(), ModelError> {
+        self.inputs.u.origin = start_time;
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepFailure> {
-        let k = self.k;
+        let k = self.parameters.k;
         let e = (-k * h).exp();
         let phi1 = -(-k * h).exp_m1() / k;
         let phi2 = (h - phi1) / k;
-        self.x = e * self.x + phi1 * self.input_at(t) + phi2 * self.du;
+        let u = self.inputs.u;
+        self.x = e * self.x + phi1 * u.at(t) + phi2 * u.slope;
         self.time = t + h;
         Ok(())
     }
@@ -314,34 +245,26 @@ impl Fmi2Model for Baseline {
         self.time
     }
 
-    fn serialize(&self, out: &mut Vec<u8>) {
-        let mut e = Encoder::new(out);
-        for x in [
-            self.time,
-            self.x,
-            self.k,
-            self.x0,
-            self.u,
-            self.du,
-            self.input_time,
-        ] {
+    fn serialize_state(&self, e: &mut Encoder<'_>) {
+        let Signal {
+            value,
+            slope,
+            origin,
+        } = self.inputs.u;
+        for x in [self.time, self.x, value, slope, origin] {
             e.f64(x);
         }
     }
 
-    fn deserialize(bytes: &[u8]) -> Result<Self, ModelError> {
-        let mut d = Decoder::new(bytes);
-        let model = Baseline {
-            time: d.f64()?,
-            x: d.f64()?,
-            k: d.f64()?,
-            x0: d.f64()?,
-            u: d.f64()?,
-            du: d.f64()?,
-            input_time: d.f64()?,
+    fn deserialize_state(&mut self, d: &mut Decoder<'_>) -> Result<(), ModelError> {
+        self.time = d.f64()?;
+        self.x = d.f64()?;
+        self.inputs.u = Signal {
+            value: d.f64()?,
+            slope: d.f64()?,
+            origin: d.f64()?,
         };
-        d.finish()?;
-        Ok(model)
+        Ok(())
     }
 }
 

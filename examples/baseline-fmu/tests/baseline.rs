@@ -171,7 +171,13 @@ fn input_derivatives_extrapolate_the_input_exactly() {
 fn non_positive_decay_rates_are_refused() {
     let f = Fmu::new();
     assert_eq!(f.set(vr::K, 0.0), fmi2Status::Error);
-    assert_eq!(f.log.messages(), ["fmi2SetReal: k = 0 must be > 0"]);
+    assert_eq!(f.log.messages(), ["fmi2SetReal: k must be > 0, got 0"]);
+    let f = Fmu::new();
+    assert_eq!(f.set(vr::K, -1.0), fmi2Status::Error);
+    assert_eq!(
+        f.log.messages(),
+        ["fmi2SetReal: k = -1 is below its minimum 0"]
+    );
 }
 
 #[test]

@@ -1,0 +1,236 @@
+//! The one variable table of an FMU: each variable written once, as a row
+//! of [`variable_table!`], with its metadata and where its value lives.
+//!
+//! From the rows the macro makes, in one expansion and so in one order:
+//!
+//! - `vr::NAME`, the value-reference constants;
+//! - `VARIABLES`, the [`Variable`](crate::variable::Variable)s of the
+//!   model's [`ModelInfo`](crate::variable::ModelInfo) (and so of
+//!   `modelDescription.xml`, its `min`/`max` and the GUID);
+//! - `PLACES`, one [`Place`] per variable: how `fmi2Get/Set*` read and write
+//!   it. The layer's default [`Fmi2Model`](crate::Fmi2Model) methods dispatch
+//!   through them, and the FMU state stores every parameter in table order
+//!   through them ([`crate::fmu_state`]), so no variable can be stored as
+//!   another.
+//!
+//! A row is `NAME = vr: role(arguments);` with one of these roles (`path` is
+//! the field path, as written after `p.`, `i.` or `o.`):
+//!
+//! | role | arguments | value lives in |
+//! | --- | --- | --- |
+//! | `real_parameter` | name, description, variability, kind, start, path | `m.parameters().path` |
+//! | `integer_parameter` | name, description, variability, kind, start, path | the same, an `i32` |
+//! | `integer_parameter_via` | name, description, variability, kind, start, to, from, path | the same, converted by `to(x) -> i32` and `from(i32) -> Result<x, impl Display>` |
+//! | `enumeration_parameter_via` | name, description, variability, type name, start item, to, from, path | the same, for an Enumeration |
+//! | `boolean_parameter` | name, description, variability, start, path | the same, a `bool` |
+//! | `input` | name, description, kind, path | the input signal `path` of the model's inputs |
+//! | `output` | name, description, kind, path | `m.outputs()?.path` |
+//! | `boolean_output` | name, description, path | the same, a `bool` |
+//! | `calculated` | name, description, kind, `fn(&M) -> Result<f64, ModelError>` | computed |
+//!
+//! The generated closures call these methods of the model, which it defines
+//! inherently (the table is the contract): `parameters(&self) -> &P`,
+//! `change_parameters(&mut self, impl FnOnce(&mut P)) -> Result<(), ModelError>`
+//! (checks the changed set and applies it), `outputs(&self) ->
+//! Result<O, ModelError>` (or a reference), and for inputs `input(&self,
+//! fn(&I) -> &S) -> f64`, `set_input(&mut self, fn(&mut I) -> &mut S, f64)`,
+//! `set_input_slope(&mut self, fn(&mut I) -> &mut S, f64)`, where `S` is the
+//! model's input signal type.
+
+use crate::model::ModelError;
+
+/// A setter of a variable of type `T` of model `M`.
+pub type Setter<M, T> = fn(&mut M, T) -> Result<(), ModelError>;
+
+/// How the layer reads and writes one variable of model `M`.
+pub enum Place<M> {
+    /// A Real parameter, output or calculated parameter (`set` only for
+    /// parameters).
+    Real {
+        get: fn(&M) -> Result<f64, ModelError>,
+        set: Option<Setter<M, f64>>,
+    },
+    /// An Integer (or Enumeration) parameter.
+    Integer {
+        get: fn(&M) -> i32,
+        set: Setter<M, i32>,
+    },
+    /// A Boolean parameter or output (`set` only for parameters).
+    Boolean {
+        get: fn(&M) -> Result<bool, ModelError>,
+        set: Option<Setter<M, bool>>,
+    },
+    /// A continuous Real input, extrapolated with its first-order slope
+    /// (`fmi2SetRealInputDerivatives`).
+    Input {
+        get: fn(&M) -> f64,
+        set: fn(&mut M, f64),
+        set_slope: fn(&mut M, f64),
+    },
+}
+
+/// The parameter conversion of an `integer_parameter_via` row, as a
+/// [`ModelError`] naming the variable.
+pub fn converted<T, E: std::fmt::Display>(
+    name: &str,
+    value: i32,
+    result: Result<T, E>,
+) -> Result<T, ModelError> {
+    result.map_err(|e| ModelError::new(format!("{name} = {value} refused: {e}")))
+}
+
+/// Defines `vr`, `VARIABLES` and `PLACES` of a model from one list of rows
+/// (see the [module documentation](self)).
+#[macro_export]
+macro_rules! variable_table {
+    (
+        model = $model:ty;
+        $( $(#[$doc:meta])* $konst:ident = $vr:literal : $role:ident ( $($args:tt)* ); )*
+    ) => {
+        /// Value references. Never renumber: other people's system
+        /// structures refer to them.
+        pub mod vr {
+            $( $(#[$doc])* pub const $konst: $crate::variable::ValueReference = $vr; )*
+        }
+
+        /// The variables, in table order (sorted by value reference, checked
+        /// at instantiation).
+        pub static VARIABLES: &[$crate::variable::Variable] = &[
+            $( $crate::__table_variable!($vr, $role ( $($args)* )) ),*
+        ];
+
+        /// Where each variable of [`VARIABLES`] lives, in the same order.
+        pub static PLACES: &[$crate::table::Place<$model>] = &[
+            $( $crate::__table_place!($model, $role ( $($args)* )) ),*
+        ];
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __table_variable {
+    ($vr:literal, real_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
+        $crate::variable::Variable::parameter(
+            $vr,
+            $name,
+            $desc,
+            $kind,
+            $crate::variable::Variability::$var,
+            $crate::variable::Start::Real($start),
+        )
+    };
+    ($vr:literal, integer_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
+        $crate::variable::Variable::parameter(
+            $vr,
+            $name,
+            $desc,
+            $kind,
+            $crate::variable::Variability::$var,
+            $crate::variable::Start::Integer($start),
+        )
+    };
+    ($vr:literal, integer_parameter_via($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $to:path, $from:path, $($path:tt)+)) => {
+        $crate::variable::Variable::parameter(
+            $vr,
+            $name,
+            $desc,
+            $kind,
+            $crate::variable::Variability::$var,
+            $crate::variable::Start::Integer($start),
+        )
+    };
+    ($vr:literal, enumeration_parameter_via($name:literal, $desc:literal, $var:ident, $type_name:literal, $start:expr, $to:path, $from:path, $($path:tt)+)) => {
+        $crate::variable::Variable::parameter(
+            $vr,
+            $name,
+            $desc,
+            $crate::variable::Kind::Enumeration {
+                type_name: $type_name,
+            },
+            $crate::variable::Variability::$var,
+            $crate::variable::Start::Enumeration($start),
+        )
+    };
+    ($vr:literal, boolean_parameter($name:literal, $desc:literal, $var:ident, $start:expr, $($path:tt)+)) => {
+        $crate::variable::Variable::parameter(
+            $vr,
+            $name,
+            $desc,
+            $crate::variable::Kind::Boolean,
+            $crate::variable::Variability::$var,
+            $crate::variable::Start::Boolean($start),
+        )
+    };
+    ($vr:literal, input($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
+        $crate::variable::Variable::real_input($vr, $name, $desc, $kind)
+    };
+    ($vr:literal, output($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
+        $crate::variable::Variable::output($vr, $name, $desc, $kind)
+    };
+    ($vr:literal, boolean_output($name:literal, $desc:literal, $($path:tt)+)) => {
+        $crate::variable::Variable::output($vr, $name, $desc, $crate::variable::Kind::Boolean)
+    };
+    ($vr:literal, calculated($name:literal, $desc:literal, $kind:expr, $get:expr)) => {
+        $crate::variable::Variable::calculated($vr, $name, $desc, $kind)
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __table_place {
+    ($model:ty, real_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
+        $crate::table::Place::Real {
+            get: |m: &$model| Ok(m.parameters().$($path)+),
+            set: Some(|m: &mut $model, v: f64| m.change_parameters(|p| p.$($path)+ = v)),
+        }
+    };
+    ($model:ty, integer_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
+        $crate::table::Place::Integer {
+            get: |m: &$model| m.parameters().$($path)+,
+            set: |m: &mut $model, v: i32| m.change_parameters(|p| p.$($path)+ = v),
+        }
+    };
+    ($model:ty, integer_parameter_via($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $to:path, $from:path, $($path:tt)+)) => {
+        $crate::table::Place::Integer {
+            get: |m: &$model| $to(m.parameters().$($path)+),
+            set: |m: &mut $model, v: i32| {
+                let x = $crate::table::converted($name, v, $from(v))?;
+                m.change_parameters(|p| p.$($path)+ = x)
+            },
+        }
+    };
+    ($model:ty, enumeration_parameter_via($name:literal, $desc:literal, $var:ident, $type_name:literal, $start:expr, $to:path, $from:path, $($path:tt)+)) => {
+        $crate::__table_place!($model, integer_parameter_via($name, $desc, $var, (), $start, $to, $from, $($path)+))
+    };
+    ($model:ty, boolean_parameter($name:literal, $desc:literal, $var:ident, $start:expr, $($path:tt)+)) => {
+        $crate::table::Place::Boolean {
+            get: |m: &$model| Ok(m.parameters().$($path)+),
+            set: Some(|m: &mut $model, v: bool| m.change_parameters(|p| p.$($path)+ = v)),
+        }
+    };
+    ($model:ty, input($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
+        $crate::table::Place::Input {
+            get: |m: &$model| m.input(|i| &i.$($path)+),
+            set: |m: &mut $model, v: f64| m.set_input(|i| &mut i.$($path)+, v),
+            set_slope: |m: &mut $model, v: f64| m.set_input_slope(|i| &mut i.$($path)+, v),
+        }
+    };
+    ($model:ty, output($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
+        $crate::table::Place::Real {
+            get: |m: &$model| Ok(m.outputs()?.$($path)+),
+            set: None,
+        }
+    };
+    ($model:ty, boolean_output($name:literal, $desc:literal, $($path:tt)+)) => {
+        $crate::table::Place::Boolean {
+            get: |m: &$model| Ok(m.outputs()?.$($path)+),
+            set: None,
+        }
+    };
+    ($model:ty, calculated($name:literal, $desc:literal, $kind:expr, $get:expr)) => {
+        $crate::table::Place::Real {
+            get: $get,
+            set: None,
+        }
+    };
+}
