@@ -5,7 +5,7 @@
 
 Both FMUs are driven through fmpy's FMI 2.0 wrapper (`FMU2Slave`). Each communication
 step, DeckMotion's roll, roll rate and roll acceleration at the landing spot become
-FlexGear's `deck.roll`, `deck.rollRate`, `deck.rollAcceleration` with the sign of DECK.md §1
+FlexGear's `deck.roll`, `deck.rollRate`, `deck.rollAcceleration` with the sign of docs/DECK.md §1
 (ship roll is starboard down, FlexGear's counter-clockwise seen from astern):
 
     FlexGear.deck.x = -DeckMotion.x
@@ -41,7 +41,7 @@ from fmpy.fmi2 import FMU2Slave
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 
-# DECK.md §1: FlexGear's roll = -(the ship's roll); the same for its rate and acceleration.
+# docs/DECK.md §1: FlexGear's roll = -(the ship's roll); the same for its rate and acceleration.
 ROLL_SIGN = -1.0
 # DeckMotion output -> FlexGear input, in this order.
 DECK_TO_GEAR = (
@@ -49,7 +49,7 @@ DECK_TO_GEAR = (
     ("rollRate", "deck.rollRate"),
     ("rollAcceleration", "deck.rollAcceleration"),
 )
-# FlexGear's `reference.source` item `deck` (its ReferenceSource enumeration: 1 sinusoid, 2 deck).
+# FlexGear's `reference.source` value `deck` (an Integer: 1 sinusoid, 2 deck).
 REFERENCE_SOURCE_DECK = 2
 # What the master records of FlexGear, after the deck's roll (ship frame).
 GEAR_RECORDED = (

@@ -1,4 +1,4 @@
-//! The paper's 20-s scenario with the defaults of MODEL.md §8, without FMI:
+//! The paper's 20-s scenario with the defaults of docs/MODEL.md §8, without FMI:
 //! prints CSV (every `--interval` seconds, default 0.01) to stdout and the
 //! integrator's work to stderr.
 //!

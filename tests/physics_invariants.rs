@@ -1,4 +1,4 @@
-//! The invariants of MODEL.md §5, measured from simulations.
+//! The invariants of docs/MODEL.md §5, measured from simulations.
 
 mod common;
 

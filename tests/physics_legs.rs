@@ -1,5 +1,5 @@
 //! The clamped leg: Ritz frequencies from simulated free vibration, the static
-//! sag under gravity, and the derived figures of MODEL.md §8.
+//! sag under gravity, and the derived figures of docs/MODEL.md §8.
 
 mod common;
 
@@ -7,7 +7,7 @@ use flexgear::model::Params;
 use flexgear::simulation::Simulation;
 use nalgebra::{Matrix2, SymmetricEigen, Vector2};
 
-/// Composite `E I_c / (μ l⁴)` for the given legs, from MODEL.md §1.
+/// Composite `E I_c / (μ l⁴)` for the given legs, from docs/MODEL.md §1.
 fn frequency_scale(p: &Params) -> f64 {
     let l = &p.leg;
     let n = f64::from(l.links);
@@ -17,7 +17,7 @@ fn frequency_scale(p: &Params) -> f64 {
 }
 
 /// The Ritz mode shapes of the clamped leg (`K φ = ω² m φ`), written out from
-/// MODEL.md §3 independently of the library.
+/// docs/MODEL.md §3 independently of the library.
 fn ritz_modes() -> [Vector2<f64>; 2] {
     let m = Matrix2::new(1.0 / 5.0, 1.0 / 6.0, 1.0 / 6.0, 1.0 / 7.0);
     let k = Matrix2::new(4.0, 6.0, 6.0, 12.0);
@@ -70,7 +70,7 @@ fn free_vibration(shape: Vector2<f64>, amplitude: f64) -> Params {
 
 /// The exact Ritz coefficients `ω_k l² √(μ / E I_c)`: the square roots of
 /// the roots of `det(K̂ - λ m̂) = 0` with the nondimensional matrices of
-/// MODEL.md §3, `K̂ = [[4, 6], [6, 12]]`, `m̂ = [[1/5, 1/6], [1/6, 1/7]]`.
+/// docs/MODEL.md §3, `K̂ = [[4, 6], [6, 12]]`, `m̂ = [[1/5, 1/6], [1/6, 1/7]]`.
 fn ritz_coefficients() -> [f64; 2] {
     // det = (4 - λ/5)(12 - λ/7) - (6 - λ/6)² = a λ² + b λ + c.
     let a: f64 = 1.0 / 35.0 - 1.0 / 36.0;
@@ -87,7 +87,7 @@ fn ritz_coefficients() -> [f64; 2] {
 /// period resolves the frequency to better than this.
 const MEASURED_FREQUENCY: f64 = 1e-6;
 
-/// MODEL.md §5 quotes the coefficients as 3.5327 and 34.80; the exact values
+/// docs/MODEL.md §5 quotes the coefficients as 3.5327 and 34.80; the exact values
 /// are 3.53273 and 34.8069, so 34.80 is truncated, not rounded: the quoted
 /// digits are checked to within one unit of their last place.
 const QUOTED_LAST_DIGIT: [f64; 2] = [1e-4, 1e-2];
@@ -162,7 +162,7 @@ fn static_sag_under_gravity_is_the_ritz_static_solution() {
         let mut sim = Simulation::new(p, 0.0).unwrap();
         sim.advance_to(1.0).unwrap();
         let q = sim.state().q;
-        // K q = -g (ŷ·A(θ) n) s for each leg, from MODEL.md §3-§5.
+        // K q = -g (ŷ·A(θ) n) s for each leg, from docs/MODEL.md §3-§5.
         let l = &p.leg;
         let n = f64::from(l.links);
         let ei = l.youngs_modulus * n * l.width * l.thickness.powi(3) / 12.0;
@@ -193,7 +193,7 @@ fn derived_figures_of_the_defaults() {
     let p = Params::default();
     let sim = Simulation::new(p, 0.0).unwrap();
     let plant = sim.plant();
-    // MODEL.md §8 quotes each figure to the digits compared here.
+    // docs/MODEL.md §8 quotes each figure to the digits compared here.
     assert!(
         (plant.gear_inertia - 0.24448083).abs() < 0.5e-8,
         "J {}",

@@ -9,136 +9,43 @@ type Setter = fn(&mut Params, f64);
 fn cases() -> Vec<(Setter, &'static str, f64, Rule)> {
     use Rule::*;
     let nan = f64::NAN;
-    vec![
+    #[rustfmt::skip]
+    let cases: Vec<(Setter, &str, f64, Rule)> = vec![
         (|p, v| p.fuselage.mass = v, "fuselage.mass", 0.0, Positive),
-        (
-            |p, v| p.fuselage.radius = v,
-            "fuselage.radius",
-            -0.1,
-            Positive,
-        ),
-        (
-            |p, v| p.fuselage.inertia = v,
-            "fuselage.inertia",
-            0.0,
-            Positive,
-        ),
+        (|p, v| p.fuselage.radius = v, "fuselage.radius", -0.1, Positive),
+        (|p, v| p.fuselage.inertia = v, "fuselage.inertia", 0.0, Positive),
         (|p, v| p.leg.length = v, "leg.length", -1.0, Positive),
         (|p, v| p.leg.thickness = v, "leg.thickness", 0.0, Positive),
         (|p, v| p.leg.width = v, "leg.width", -0.02, Positive),
         (|p, v| p.leg.links = v as i32, "leg.links", 0.0, AtLeastOne),
-        (
-            |p, v| p.leg.youngs_modulus = v,
-            "leg.youngsModulus",
-            0.0,
-            Positive,
-        ),
+        (|p, v| p.leg.youngs_modulus = v, "leg.youngsModulus", 0.0, Positive),
         (|p, v| p.leg.density = v, "leg.density", -4820.0, Positive),
-        (
-            |p, v| p.leg.yield_strength = v,
-            "leg.yieldStrength",
-            0.0,
-            Positive,
-        ),
-        (
-            |p, v| p.leg.safety_factor = v,
-            "leg.safetyFactor",
-            0.0,
-            Positive,
-        ),
-        (
-            |p, v| p.leg.damping_ratio = v,
-            "leg.dampingRatio",
-            -0.01,
-            NonNegative,
-        ),
-        (
-            |p, v| p.leg.attach_angle = v,
-            "leg.attachAngle",
-            f64::INFINITY,
-            Finite,
-        ),
+        (|p, v| p.leg.yield_strength = v, "leg.yieldStrength", 0.0, Positive),
+        (|p, v| p.leg.safety_factor = v, "leg.safetyFactor", 0.0, Positive),
+        (|p, v| p.leg.damping_ratio = v, "leg.dampingRatio", -0.01, NonNegative),
+        (|p, v| p.leg.attach_angle = v, "leg.attachAngle", f64::INFINITY, Finite),
         (|p, v| p.leg.splay_angle = v, "leg.splayAngle", nan, Finite),
         (|p, v| p.gravity = v, "environment.gravity", nan, Finite),
         (|p, v| p.init.roll = v, "init.roll", nan, Finite),
-        (
-            |p, v| p.init.roll_rate = v,
-            "init.rollRate",
-            f64::NEG_INFINITY,
-            Finite,
-        ),
+        (|p, v| p.init.roll_rate = v, "init.rollRate", f64::NEG_INFINITY, Finite),
         (|p, v| p.init.leg_r[0] = v, "init.legR.q1", nan, Finite),
         (|p, v| p.init.leg_r[1] = v, "init.legR.q2", nan, Finite),
         (|p, v| p.init.leg_l[0] = v, "init.legL.q1", nan, Finite),
         (|p, v| p.init.leg_l[1] = v, "init.legL.q2", nan, Finite),
-        (
-            |p, v| p.controller.lambda = v,
-            "controller.lambda",
-            -4.0,
-            NonNegative,
-        ),
-        (
-            |p, v| p.controller.kd = v,
-            "controller.kd",
-            -5.0,
-            NonNegative,
-        ),
-        (
-            |p, v| p.controller.kp = v,
-            "controller.kp",
-            -1.0,
-            NonNegative,
-        ),
-        (
-            |p, v| p.controller.torque_limit = v,
-            "controller.torqueLimit",
-            -100.0,
-            NonNegative,
-        ),
-        (
-            |p, v| p.reference.amplitude = v,
-            "reference.amplitude",
-            nan,
-            Finite,
-        ),
-        (
-            |p, v| p.reference.frequency = v,
-            "reference.frequency",
-            -0.2,
-            NonNegative,
-        ),
-        (
-            |p, v| p.solver.relative_tolerance = v,
-            "solver.relativeTolerance",
-            0.0,
-            Positive,
-        ),
-        (
-            |p, v| p.solver.relative_tolerance = v,
-            "solver.relativeTolerance",
-            1.5,
-            BelowOne,
-        ),
-        (
-            |p, v| p.solver.absolute_tolerance = v,
-            "solver.absoluteTolerance",
-            -1e-8,
-            Positive,
-        ),
-        (
-            |p, v| p.solver.max_step = v,
-            "solver.maxStep",
-            0.0,
-            Positive,
-        ),
+        (|p, v| p.controller.lambda = v, "controller.lambda", -4.0, NonNegative),
+        (|p, v| p.controller.kd = v, "controller.kd", -5.0, NonNegative),
+        (|p, v| p.controller.kp = v, "controller.kp", -1.0, NonNegative),
+        (|p, v| p.controller.torque_limit = v, "controller.torqueLimit", -100.0, NonNegative),
+        (|p, v| p.reference.amplitude = v, "reference.amplitude", nan, Finite),
+        (|p, v| p.reference.frequency = v, "reference.frequency", -0.2, NonNegative),
+        (|p, v| p.solver.relative_tolerance = v, "solver.relativeTolerance", 0.0, Positive),
+        (|p, v| p.solver.relative_tolerance = v, "solver.relativeTolerance", 1.5, BelowOne),
+        (|p, v| p.solver.absolute_tolerance = v, "solver.absoluteTolerance", -1e-8, Positive),
+        (|p, v| p.solver.max_step = v, "solver.maxStep", 0.0, Positive),
         (|p, v| p.fuselage.mass = v, "fuselage.mass", nan, Finite),
-        (
-            |p, v| p.leg.youngs_modulus = v,
-            "leg.youngsModulus",
-            f64::INFINITY,
-            Finite,
-        ),
-    ]
+        (|p, v| p.leg.youngs_modulus = v, "leg.youngsModulus", f64::INFINITY, Finite),
+    ];
+    cases
 }
 
 #[test]

@@ -14,37 +14,24 @@ fn cargo() -> Command {
     Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
 }
 
-/// Where the workspace and its target directory are.
-pub struct Workspace {
-    pub root: PathBuf,
-    pub target_dir: PathBuf,
-}
-
-impl Workspace {
-    /// Asks `cargo metadata`, so `CARGO_TARGET_DIR` and config are honoured.
-    pub fn locate() -> Result<Self, String> {
-        let output = cargo()
-            .args(["metadata", "--format-version", "1", "--no-deps"])
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .stderr(Stdio::inherit())
-            .output()
-            .map_err(|e| format!("cannot run `cargo metadata`: {e}"))?;
-        if !output.status.success() {
-            return Err(format!("`cargo metadata` failed ({})", output.status));
-        }
-        let metadata: Value = serde_json::from_slice(&output.stdout)
-            .map_err(|e| format!("`cargo metadata` printed no JSON: {e}"))?;
-        let path = |key: &str| {
-            metadata[key]
-                .as_str()
-                .map(PathBuf::from)
-                .ok_or_else(|| format!("`cargo metadata` has no `{key}`"))
-        };
-        Ok(Self {
-            root: path("workspace_root")?,
-            target_dir: path("target_directory")?,
-        })
+/// The workspace's target directory, from `cargo metadata`, so
+/// `CARGO_TARGET_DIR` and config are honoured.
+pub fn target_dir() -> Result<PathBuf, String> {
+    let output = cargo()
+        .args(["metadata", "--format-version", "1", "--no-deps"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stderr(Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run `cargo metadata`: {e}"))?;
+    if !output.status.success() {
+        return Err(format!("`cargo metadata` failed ({})", output.status));
     }
+    let metadata: Value = serde_json::from_slice(&output.stdout)
+        .map_err(|e| format!("`cargo metadata` printed no JSON: {e}"))?;
+    metadata["target_directory"]
+        .as_str()
+        .map(PathBuf::from)
+        .ok_or_else(|| "`cargo metadata` has no `target_directory`".to_owned())
 }
 
 /// The cargo profile of a build.
@@ -83,6 +70,41 @@ pub fn build_cdylib(package: &str, lib_name: &str, profile: Profile) -> Result<P
              does the package have `crate-type = [\"cdylib\", ...]` and `name = \"{lib_name}\"` in [lib]?"
         )
     })
+}
+
+/// Runs `package`'s `tests/model_description.rs` with
+/// [`fmi2_describe::committed::PUBLISH_VARIABLE`] set to `dir`: the test
+/// checks the committed model description against the crate's variable
+/// table and writes the description and documentation to publish into
+/// `dir` (build-fmu links no FMU crate, so the crate's own test writes them).
+pub fn publish_description(
+    package: &str,
+    profile: Profile,
+    dir: &std::path::Path,
+) -> Result<(), String> {
+    let mut command = cargo();
+    command.args(["test", "-p", package, "--test", "model_description"]);
+    if profile == Profile::Release {
+        command.arg("--release");
+    }
+    let status = command
+        .arg("--quiet")
+        .env(fmi2_describe::committed::PUBLISH_VARIABLE, dir)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::null())
+        .stderr(Stdio::inherit())
+        .status()
+        .map_err(|e| {
+            format!("cannot run `cargo test -p {package} --test model_description`: {e}")
+        })?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!(
+            "`cargo test -p {package} --test model_description` failed ({status}): see its message above; after a change of the variable table run `{}`",
+            fmi2_describe::committed::REGENERATE_COMMAND
+        ))
+    }
 }
 
 /// The `.so` of the cdylib target `lib_name` among cargo's JSON messages.
@@ -126,13 +148,15 @@ not json
     }
 
     #[test]
-    fn workspace_is_this_repository() {
-        let ws = Workspace::locate().expect("cargo metadata works in the workspace");
+    fn target_dir_is_the_workspace_target() {
+        let dir = target_dir().expect("cargo metadata works in the workspace");
+        assert!(dir.is_absolute(), "{dir:?}");
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .parent()
+            .unwrap();
         assert!(
-            ws.root.join("build-fmu/Cargo.toml").is_file(),
-            "{:?}",
-            ws.root
+            dir.starts_with(root) || std::env::var_os("CARGO_TARGET_DIR").is_some(),
+            "{dir:?}"
         );
-        assert!(ws.target_dir.is_absolute());
     }
 }

@@ -7,14 +7,13 @@
 //! ```
 //!
 //! For each FMU of [`registry::FMUS`]: build its cdylib in release (cargo as a
-//! subprocess), write `target/fmu/<Id>.fmu` with it and the committed
-//! `modelDescription/<Id>/` files (which each FMU crate's
-//! `tests/model_description.rs` keeps equal to its variable table; see
-//! [`fmi2_describe::committed`]), then, if the FMU has an
-//! [`registry::ExperimentPlan`], run its default experiment through the
-//! packaged FMU's C API and write `target/fmu/<Id>-default.csv` and
-//! `<Id>-default.svg`. The smoke run instantiates with the committed GUID, so
-//! a stale description is refused there too.
+//! subprocess), publish its model description and documentation by running
+//! its crate's `tests/model_description.rs` (which also fails while the
+//! committed `modelDescription/<Id>/modelDescription.xml` is stale; see
+//! [`fmi2_describe::committed`]), write `target/fmu/<Id>.fmu`, then, if the
+//! FMU has an [`registry::ExperimentPlan`], run its default experiment through
+//! the packaged FMU's C API and write `target/fmu/<Id>-default.csv` and
+//! `<Id>-default.svg`.
 
 mod cargo_build;
 mod experiment;
@@ -30,9 +29,9 @@ mod ssp;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use fmi2_describe::committed::{documentation_path, model_description_path, REGENERATE_COMMAND};
+use fmi2_describe::committed::{PUBLISHED_DESCRIPTION, PUBLISHED_DOCUMENTATION};
 
-use cargo_build::{Profile, Workspace};
+use cargo_build::Profile;
 use package::FmuContents;
 use registry::{ExperimentPlan, FmuSource};
 
@@ -40,8 +39,9 @@ const USAGE: &str = "usage: build-fmu [--dev] [--only <Id>]
   (no option)   build, package and smoke-run every FMU into <target>/fmu/
   --only <Id>   the same for one FMU
   --dev         package dev-profile binaries (quicker to build, with debug info)
-The model descriptions packed are the committed modelDescription/<Id>/ files;
-after a change of a variable table, rewrite them with
+Each FMU's description and documentation come from its crate's test
+tests/model_description.rs, which fails while the committed
+modelDescription/<Id>/modelDescription.xml is stale; rewrite those with
   UPDATE_MODEL_DESCRIPTIONS=1 cargo test --workspace --test model_description";
 
 /// What the command line asks for.
@@ -90,31 +90,31 @@ fn main() -> ExitCode {
     }
 }
 
-/// The committed model description and documentation of `fmu`, checked to
-/// describe a Co-Simulation FMU with identifier `fmu.id`.
-fn describe(fmu: &FmuSource, workspace_root: &Path) -> Result<(String, String), String> {
-    let read = |path: PathBuf| {
-        std::fs::read_to_string(&path).map_err(|e| {
-            format!(
-                "cannot read {}: {e}; write it with `{REGENERATE_COMMAND}`",
-                path.display()
-            )
-        })
+/// The model description and documentation published into `dir`, checked
+/// to describe a Co-Simulation FMU with identifier `fmu.id`.
+fn describe(fmu: &FmuSource, dir: &Path) -> Result<(String, String), String> {
+    let read = |relative: &str| {
+        let path = dir.join(relative);
+        std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
     };
-    let xml_path = model_description_path(workspace_root, fmu.id);
-    let xml = read(xml_path.clone())?;
-    let html = read(documentation_path(workspace_root, fmu.id))?;
+    let xml = read(PUBLISHED_DESCRIPTION)?;
+    let html = read(PUBLISHED_DOCUMENTATION)?;
     let parsed = importer::parse_model_description(&xml)
-        .map_err(|e| format!("{}: {e}", xml_path.display()))?;
+        .map_err(|e| format!("{}: {PUBLISHED_DESCRIPTION}: {e}", fmu.id))?;
     if parsed.model_identifier != fmu.id {
         return Err(format!(
-            "{} describes modelIdentifier `{}`, not the registry's `{}`",
-            xml_path.display(),
-            parsed.model_identifier,
-            fmu.id
+            "package `{}` describes modelIdentifier `{}`, not the registry's `{}`",
+            fmu.package, parsed.model_identifier, fmu.id
         ));
     }
     Ok((xml, html))
+}
+
+/// Publishes `fmu`'s description and documentation into `<out_dir>/<Id>/`.
+fn publish(fmu: &FmuSource, out_dir: &Path, profile: Profile) -> Result<PathBuf, String> {
+    let dir = out_dir.join(fmu.id);
+    cargo_build::publish_description(fmu.package, profile, &dir)?;
+    Ok(dir)
 }
 
 fn build(only: Option<&str>, profile: Profile) -> Result<(), String> {
@@ -125,13 +125,12 @@ fn build(only: Option<&str>, profile: Profile) -> Result<(), String> {
     if fmus.is_empty() {
         return Err("the registry (build-fmu/src/registry.rs) lists no FMU".into());
     }
-    let workspace = Workspace::locate()?;
-    let out_dir = workspace.target_dir.join("fmu");
+    let out_dir = cargo_build::target_dir()?.join("fmu");
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let mut built = Vec::new();
     for fmu in fmus {
-        let fmu_path = package_fmu(fmu, &workspace.root, &out_dir, profile)?;
+        let fmu_path = package_fmu(fmu, &out_dir, profile)?;
         if let Some(plan) = fmu.experiment {
             smoke_run(fmu.id, &fmu_path, plan, &out_dir)?;
         }
@@ -165,27 +164,18 @@ fn pack_ssp(
 }
 
 /// Builds and packs `fmu` into `<out_dir>/<Id>.fmu`.
-fn package_fmu(
-    fmu: &FmuSource,
-    workspace_root: &Path,
-    out_dir: &Path,
-    profile: Profile,
-) -> Result<PathBuf, String> {
+fn package_fmu(fmu: &FmuSource, out_dir: &Path, profile: Profile) -> Result<PathBuf, String> {
     let so = cargo_build::build_cdylib(fmu.package, fmu.lib_name, profile)?;
-    let path = pack(fmu, workspace_root, &so, out_dir)?;
+    let published = publish(fmu, out_dir, profile)?;
+    let path = pack(fmu, &published, &so, out_dir)?;
     println!("wrote {}", path.display());
     Ok(path)
 }
 
-/// Writes `<out_dir>/<Id>.fmu` from the committed files and the shared
-/// object `so`.
-fn pack(
-    fmu: &FmuSource,
-    workspace_root: &Path,
-    so: &Path,
-    out_dir: &Path,
-) -> Result<PathBuf, String> {
-    let (xml, html) = describe(fmu, workspace_root)?;
+/// Writes `<out_dir>/<Id>.fmu` from the files published into `published`
+/// and the shared object `so`.
+fn pack(fmu: &FmuSource, published: &Path, so: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+    let (xml, html) = describe(fmu, published)?;
     let binary = std::fs::read(so).map_err(|e| format!("cannot read {}: {e}", so.display()))?;
     let path = out_dir.join(format!("{}.fmu", fmu.id));
     package::write_fmu(
@@ -243,16 +233,14 @@ mod tests {
         list.iter().map(|s| s.to_string()).collect()
     }
 
-    fn workspace_root() -> &'static Path {
-        Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap()
-    }
-
-    /// Every registry entry has committed files that describe it under its
-    /// id, and its smoke run names only Real variables of its description.
+    /// Every registry entry's crate publishes files that describe it under
+    /// its id, and its smoke run names only Real variables of its description.
     #[test]
     fn every_registered_fmu_describes_itself_and_plans_known_variables() {
+        let dir = tempfile::tempdir().unwrap();
         for fmu in registry::FMUS {
-            let (xml, html) = describe(fmu, workspace_root()).unwrap();
+            let published = publish(fmu, dir.path(), Profile::Dev).unwrap();
+            let (xml, html) = describe(fmu, &published).unwrap();
             let description = importer::parse_model_description(&xml).unwrap();
             assert!(
                 html.contains(&format!("<td>{}</td>", description.guid)),
@@ -284,43 +272,42 @@ mod tests {
     #[test]
     fn a_missing_or_foreign_description_is_refused_by_name() {
         let dir = tempfile::tempdir().unwrap();
-        let ghost = FmuSource {
-            id: "Ghost",
-            package: "ghost",
-            lib_name: "Ghost",
-            experiment: None,
-        };
-        let e = describe(&ghost, dir.path()).unwrap_err();
-        assert!(e.contains("Ghost") && e.contains(REGENERATE_COMMAND), "{e}");
         let baseline = registry::find("Baseline").unwrap();
+        let e = describe(baseline, dir.path()).unwrap_err();
+        assert!(
+            e.contains("cannot read") && e.contains(PUBLISHED_DESCRIPTION),
+            "{e}"
+        );
+        let published = publish(baseline, dir.path(), Profile::Dev).unwrap();
         let impostor = FmuSource {
             id: "FlexGear",
             ..*baseline
         };
-        let copy = model_description_path(dir.path(), "FlexGear");
-        std::fs::create_dir_all(copy.parent().unwrap()).unwrap();
-        std::fs::copy(model_description_path(workspace_root(), "Baseline"), &copy).unwrap();
-        let docs = documentation_path(dir.path(), "FlexGear");
-        std::fs::create_dir_all(docs.parent().unwrap()).unwrap();
-        std::fs::write(&docs, "<html/>").unwrap();
-        let e = describe(&impostor, dir.path()).unwrap_err();
+        let e = describe(&impostor, &published).unwrap_err();
         assert!(
-            e.contains("modelIdentifier `Baseline`, not the registry's `FlexGear`"),
+            e.contains("package `baseline-fmu` describes modelIdentifier `Baseline`, not the registry's `FlexGear`"),
             "{e}"
         );
+        let ghost = FmuSource {
+            package: "no-such-package",
+            ..*baseline
+        };
+        let e = publish(&ghost, dir.path(), Profile::Dev).unwrap_err();
+        assert!(e.contains("cargo test -p no-such-package"), "{e}");
     }
 
     /// Baseline solves `dx/dt = -k x + u` exactly per step; with the defaults
     /// `x0 = k = 1`, `u = 0`, 20 000 steps accumulate about n·ε of rounding.
     const EXACT_DECAY_RELATIVE: f64 = 1e-10;
 
-    /// The Baseline cdylib (dev profile, for speed) packed with its committed
+    /// The Baseline cdylib (dev profile, for speed) packed with its published
     /// files into a fresh temporary directory (removed when the guard drops).
     fn packaged_baseline() -> (&'static FmuSource, PathBuf, tempfile::TempDir) {
         let fmu = registry::find("Baseline").unwrap();
         let so = cargo_build::build_cdylib(fmu.package, fmu.lib_name, Profile::Dev).unwrap();
         let out_dir = tempfile::tempdir().unwrap();
-        let path = pack(fmu, workspace_root(), &so, out_dir.path()).unwrap();
+        let published = publish(fmu, out_dir.path(), Profile::Dev).unwrap();
+        let path = pack(fmu, &published, &so, out_dir.path()).unwrap();
         (fmu, path, out_dir)
     }
 
@@ -403,7 +390,8 @@ mod tests {
         let fmu = registry::find("Baseline").unwrap();
         let not_a_library = out_dir.join("junk.so");
         std::fs::write(&not_a_library, b"not an ELF file").unwrap();
-        let path = pack(fmu, workspace_root(), &not_a_library, out_dir).unwrap();
+        let published = publish(fmu, out_dir, Profile::Dev).unwrap();
+        let path = pack(fmu, &published, &not_a_library, out_dir).unwrap();
         let e = experiment::run_default_experiment(&path, &["x"])
             .err()
             .unwrap();

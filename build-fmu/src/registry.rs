@@ -55,7 +55,7 @@ pub enum Measure {
     MaxAbs,
 }
 
-/// FlexGear's smoke run (FMU.md §4 names): roll against reference, tracking
+/// FlexGear's smoke run (docs/FMU.md §4 names): roll against reference, tracking
 /// error, tip deflections and stress ratios of both legs.
 pub const FLEXGEAR_EXPERIMENT: ExperimentPlan = ExperimentPlan {
     recorded: &[

@@ -7,7 +7,7 @@
 //! `end = factor · start + offset`), inline parameter sets (§5.3.4,
 //! `ssv:ParameterSet`) and the default experiment. [`FLEXGEAR_ON_DECK`] is the
 //! one the workspace ships: FlexGear on DeckMotion's landing spot with the
-//! roll sign of DECK.md §1, `FlexGear.deck.roll = -DeckMotion.roll`.
+//! roll sign of docs/DECK.md §1, `FlexGear.deck.roll = -DeckMotion.roll`.
 
 use std::path::Path;
 
@@ -114,7 +114,7 @@ const fn output(name: &'static str) -> Connector {
     }
 }
 
-/// DECK.md §1: FlexGear's roll is counter-clockwise seen from astern, the
+/// docs/DECK.md §1: FlexGear's roll is counter-clockwise seen from astern, the
 /// ship's roll starboard down, so every roll quantity changes sign.
 const fn sign_flipped(from: &'static str, to: &'static str) -> Connection {
     Connection {
@@ -126,7 +126,7 @@ const fn sign_flipped(from: &'static str, to: &'static str) -> Connection {
 }
 
 /// FlexGear driven by DeckMotion's roll at the landing spot, over a 60 s
-/// landing window (DECK.md §4).
+/// landing window (docs/DECK.md §4).
 pub const FLEXGEAR_ON_DECK: SystemStructure = SystemStructure {
     name: "FlexGearOnDeck",
     components: &[
@@ -478,7 +478,7 @@ mod tests {
         assert_eq!(named(&all, "ssc:Real").len(), connectors);
     }
 
-    /// DECK.md §1: the three roll quantities go from deck to gear with
+    /// docs/DECK.md §1: the three roll quantities go from deck to gear with
     /// factor -1, offset 0; nothing else is connected.
     #[test]
     fn connections_carry_the_documented_roll_sign() {
@@ -525,10 +525,16 @@ mod tests {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
         let xml = std::fs::read_to_string(model_description_path(root, "FlexGear")).unwrap();
         let description: Fmi2ModelDescription = fmi_schema::deserialize(&xml).unwrap();
-        let source = description.model_variable_by_name("reference.source").unwrap();
+        let source = description
+            .model_variable_by_name("reference.source")
+            .unwrap();
         let value = all[at + 1].get("value").unwrap();
         assert!(
-            source.description.as_deref().unwrap().contains(&format!("{value} deck")),
+            source
+                .description
+                .as_deref()
+                .unwrap()
+                .contains(&format!("{value} deck")),
             "{:?}",
             source.description
         );

@@ -146,7 +146,7 @@
     <ScalarVariable name="ship.metacentricHeight" valueReference="113" description="Transverse metacentric height GM" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="ship.blockCoefficient" valueReference="114" description="Block coefficient Cb in (0, 1]: the heave/pitch closed forms use a box of breadth Cb*B (1: DECK.md&apos;s box; an F124 is about 0.49)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ship.blockCoefficient" valueReference="114" description="Block coefficient Cb in (0, 1]: the heave/pitch closed forms use a box of breadth Cb*B (1: docs/DECK.md&apos;s box; an F124 is about 0.49)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="ship.rollDampingRatio" valueReference="115" description="Roll damping ratio in (0, 1)" causality="parameter" variability="fixed" initial="exact">

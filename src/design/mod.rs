@@ -1,5 +1,5 @@
 //! Design calculations of the compliant legs (paper §4.1, §4.5-4.8;
-//! `spec/DESIGN.md`): what material and slenderness survive which ground
+//! `docs/DESIGN.md`): what material and slenderness survive which ground
 //! angle, what weight the legs carry, how stiff each flexure hinge must be.
 //!
 //! | module | computes | source |

@@ -1,5 +1,5 @@
 //! The desired roll trajectory and the reference-velocity PD roll controller
-//! (paper §4.4, MODEL.md §6).
+//! (paper §4.4, docs/MODEL.md §6).
 //!
 //! ```text
 //! e   = θ - θ_d,          ė   = θ̇ - θ̇_d

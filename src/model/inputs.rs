@@ -38,7 +38,7 @@ impl Ramp {
     }
 }
 
-/// The inputs of MODEL.md §6 and FMU.md §4.
+/// The inputs of docs/MODEL.md §6 and docs/FMU.md §4.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
     /// `deck.roll` \[rad\]: desired roll when `reference.source = deck`.

@@ -1,5 +1,5 @@
 //! One flexible leg: its geometry in the body frame and its Ritz shape
-//! integrals (MODEL.md §1-§3).
+//! integrals (docs/MODEL.md §1-§3).
 //!
 //! Deflection of leg `i` at distance `x ∈ [0, l]` from its root, along the
 //! leg's counter-clockwise normal `n_i = Ĩ e_i`:
@@ -130,7 +130,7 @@ pub struct LegTerms {
 }
 
 impl LegTerms {
-    /// Leg `side` of MODEL.md §1: right `p = r(cos ψ, -sin ψ)`,
+    /// Leg `side` of docs/MODEL.md §1: right `p = r(cos ψ, -sin ψ)`,
     /// `e = (cos β, -sin β)`; left `p = r(-cos ψ, -sin ψ)`, `e = (-cos β, -sin β)`.
     pub fn new(side: Side, radius: f64, leg: &LegParams, section: &Section) -> Self {
         let (psi, beta) = (leg.attach_angle, leg.splay_angle);

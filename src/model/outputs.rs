@@ -1,4 +1,4 @@
-//! Derived outputs (MODEL.md §7).
+//! Derived outputs (docs/MODEL.md §7).
 //!
 //! Per leg `i`, with `E I_c` the composite bending stiffness:
 //!

@@ -1,4 +1,4 @@
-//! Model parameters, their defaults (spec `MODEL.md` §8) and their validation.
+//! Model parameters, their defaults (spec `docs/MODEL.md` §8) and their validation.
 //!
 //! Every parameter carries the name of its FMI variable (`leg.length`, ...) in
 //! the error it produces, so the same message reaches a Rust caller and an FMI
@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-/// Where the controller's desired roll `θ_d(t)` comes from (MODEL.md §6).
+/// Where the controller's desired roll `θ_d(t)` comes from (docs/MODEL.md §6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ReferenceSource {
     /// `θ_d = a sin(2π f t)` with its exact derivatives (the paper's case).
@@ -83,7 +83,7 @@ pub struct LegParams {
     pub splay_angle: f64,
 }
 
-/// The reference-velocity PD roll controller (MODEL.md §6). Tunable.
+/// The reference-velocity PD roll controller (docs/MODEL.md §6). Tunable.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ControllerParams {
     /// `λ` \[1/s\].
@@ -144,14 +144,14 @@ pub struct Params {
     /// `true`: the full FFRF model; `false`: the paper's linear model (§4.4).
     pub nonlinear: bool,
     /// Test-rig mode: the roll is locked at `init.roll` (the fuselage is
-    /// clamped) and only the legs move. The invariants of MODEL.md §5 that
+    /// clamped) and only the legs move. The invariants of docs/MODEL.md §5 that
     /// say "with θ held fixed" are measured this way.
     pub hold_roll: bool,
     pub solver: SolverParams,
 }
 
 impl Default for Params {
-    /// The defaults of MODEL.md §8: a 20 kg class VTOL UAV with Ti-13 legs,
+    /// The defaults of docs/MODEL.md §8: a 20 kg class VTOL UAV with Ti-13 legs,
     /// `l/t = 100`, two links per leg (this project's assumptions; the paper's
     /// numbers are not available).
     fn default() -> Self {
@@ -159,7 +159,7 @@ impl Default for Params {
             fuselage: FuselageParams {
                 mass: 20.0,
                 radius: 0.15,
-                // ½ m_f r², written as MODEL.md §8 states it (the product
+                // ½ m_f r², written as docs/MODEL.md §8 states it (the product
                 // rounds to 0.22499999999999998).
                 inertia: 0.225,
             },
@@ -312,7 +312,7 @@ impl SolverParams {
 }
 
 impl Params {
-    /// Checks every rule of MODEL.md / FMU.md §3; the first broken one is
+    /// Checks every rule of docs/MODEL.md / docs/FMU.md §3; the first broken one is
     /// returned.
     pub fn validate(&self) -> Result<(), ParamError> {
         use Rule::*;

@@ -1,5 +1,5 @@
 //! The hub model: mass matrix, generalized forces, energies and the modal
-//! decomposition of its linear part (MODEL.md §4-§5).
+//! decomposition of its linear part (docs/MODEL.md §4-§5).
 //!
 //! Generalized coordinates `q = [θ, q_R1, q_R2, q_L1, q_L2]ᵀ`. Equations of
 //! motion `M(q) q̈ = Q(t, q, q̇)` with

@@ -1,4 +1,4 @@
-"""Independent closed forms of MODEL.md §1-§7 (FFRF hub model), evaluated with numpy.
+"""Independent closed forms of docs/MODEL.md §1-§7 (FFRF hub model), evaluated with numpy.
 
 The tests compare the FMU against these at states where the closed forms are exact
 (the initial state, calculated parameters) and use them to evaluate the
@@ -13,12 +13,12 @@ import math
 
 import numpy as np
 
-ROTATE_90 = np.array([[0.0, -1.0], [1.0, 0.0]])  # Ĩ, MODEL.md §1
+ROTATE_90 = np.array([[0.0, -1.0], [1.0, 0.0]])  # Ĩ, docs/MODEL.md §1
 
 
 @dataclasses.dataclass(frozen=True)
 class Parameters:
-    """The plant parameters; the defaults are MODEL.md §8 (this project's assumptions)."""
+    """The plant parameters; the defaults are docs/MODEL.md §8 (this project's assumptions)."""
 
     fuselage_mass: float = 20.0
     fuselage_radius: float = 0.15
@@ -36,7 +36,7 @@ class Parameters:
     splay_angle: float = 0.0
     gravity: float = 9.81
 
-    # ---- composite beam (MODEL.md §1) ----
+    # ---- composite beam (docs/MODEL.md §1) ----
     @property
     def second_moment(self) -> float:
         """I_c = n·w·t³/12."""
@@ -47,7 +47,7 @@ class Parameters:
         """μ = ρ·n·w·t."""
         return self.density * self.leg_links * self.leg_width * self.leg_thickness
 
-    # ---- leg geometry (MODEL.md §1) ----
+    # ---- leg geometry (docs/MODEL.md §1) ----
     def attachment(self, leg: str) -> np.ndarray:
         psi, r = self.attach_angle, self.fuselage_radius
         return r * np.array([math.cos(psi) if leg == "R" else -math.cos(psi), -math.sin(psi)])
@@ -59,7 +59,7 @@ class Parameters:
     def normal(self, leg: str) -> np.ndarray:
         return ROTATE_90 @ self.direction(leg)
 
-    # ---- shape integrals (MODEL.md §3) ----
+    # ---- shape integrals (docs/MODEL.md §3) ----
     @property
     def s(self) -> np.ndarray:
         return self.mass_per_length * self.leg_length * np.array([1 / 3, 1 / 4])
@@ -102,7 +102,7 @@ class Parameters:
 
     @property
     def controller_inertia(self) -> float:
-        """J = J_f + Σ I0_i (MODEL.md §6)."""
+        """J = J_f + Σ I0_i (docs/MODEL.md §6)."""
         return self.fuselage_inertia + self.i0("R") + self.i0("L")
 
     @property
@@ -112,7 +112,7 @@ class Parameters:
 
 @dataclasses.dataclass(frozen=True)
 class State:
-    """Generalized coordinates and rates, q = [θ, q_R, q_L] (MODEL.md §2)."""
+    """Generalized coordinates and rates, q = [θ, q_R, q_L] (docs/MODEL.md §2)."""
 
     roll: float
     roll_rate: float
@@ -125,7 +125,7 @@ def rotation(theta: float) -> np.ndarray:
 
 
 def mass_theta_theta(p: Parameters, x: State, nonlinear: bool = True) -> float:
-    """M_θθ (MODEL.md §5)."""
+    """M_θθ (docs/MODEL.md §5)."""
     total = p.fuselage_inertia
     for leg in ("R", "L"):
         total += p.i0(leg)
@@ -136,7 +136,7 @@ def mass_theta_theta(p: Parameters, x: State, nonlinear: bool = True) -> float:
 
 
 def kinetic_energy(p: Parameters, x: State) -> float:
-    """T (MODEL.md §4, full variant)."""
+    """T (docs/MODEL.md §4, full variant)."""
     total = 0.5 * p.fuselage_inertia * x.roll_rate**2
     for leg in ("R", "L"):
         q, qd = x.q[leg], x.q_rate[leg]
@@ -149,7 +149,7 @@ def kinetic_energy(p: Parameters, x: State) -> float:
 
 
 def potential_energy(p: Parameters, x: State) -> float:
-    """V = Σ ½ qᵀKq + g ŷ·(A(θ) S̄_i) (MODEL.md §4)."""
+    """V = Σ ½ qᵀKq + g ŷ·(A(θ) S̄_i) (docs/MODEL.md §4)."""
     total = 0.0
     for leg in ("R", "L"):
         q = x.q[leg]
@@ -158,12 +158,12 @@ def potential_energy(p: Parameters, x: State) -> float:
 
 
 def angular_momentum(p: Parameters, x: State) -> float:
-    """H = M_θθ θ̇ + Σ c_i·q̇_i (MODEL.md §5)."""
+    """H = M_θθ θ̇ + Σ c_i·q̇_i (docs/MODEL.md §5)."""
     return mass_theta_theta(p, x) * x.roll_rate + sum(p.c(leg) @ x.q_rate[leg] for leg in ("R", "L"))
 
 
 def root_stress(p: Parameters, q: np.ndarray) -> float:
-    """σ = 6|M|/(n w t²), M = 2 E I_c q1 / l² (MODEL.md §7)."""
+    """σ = 6|M|/(n w t²), M = 2 E I_c q1 / l² (docs/MODEL.md §7)."""
     moment = 2 * p.youngs_modulus * p.second_moment * q[0] / p.leg_length**2
     return 6 * abs(moment) / (p.leg_links * p.leg_width * p.leg_thickness**2)
 

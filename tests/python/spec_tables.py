@@ -1,4 +1,4 @@
-"""The variable names and defaults that FMU.md §4 and MODEL.md §8 make a contract.
+"""The variable names and defaults that docs/FMU.md §4 and docs/MODEL.md §8 make a contract.
 
 Typed from the specification, not read from the FMU: the tests check the FMU against them.
 """
@@ -35,7 +35,7 @@ CALCULATED_PARAMETERS = [
     "gear.totalInertia", "leg.naturalFrequency", "leg.mass", "leg.maxTipSlope", "gear.maxGroundAngle",
 ]  # fmt: skip
 
-# MODEL.md §8; reference.source is checked by its enumeration item name.
+# docs/MODEL.md §8; reference.source (an Integer) is checked in test_model_description.
 DEFAULTS = {
     "fuselage.mass": 20.0,
     "fuselage.radius": 0.15,

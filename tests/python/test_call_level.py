@@ -1,4 +1,4 @@
-"""FMU2Slave call level: the FMI 2.0 state machine, argument checks and readable errors (FMU.md §3)."""
+"""FMU2Slave call level: the FMI 2.0 state machine, argument checks and readable errors (docs/FMU.md §3)."""
 
 import math
 
@@ -116,7 +116,7 @@ def test_after_an_error_reset_recovers(flexgear):
         fmu.step_to(1e-3)
 
 
-# (variable, bad value): each a rule of FMU.md §3.
+# (variable, bad value): each a rule of docs/FMU.md §3.
 BAD_VALUES = [
     ("leg.length", -0.25),
     ("leg.length", 0.0),

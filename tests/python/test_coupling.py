@@ -32,7 +32,7 @@ NANOSECONDS_PER_SECOND = 1_000_000_000
 
 # Multiplying by -1 is exact in floating point: the gear sees minus the deck's roll bit for bit.
 SIGN_EXACT = 0.0
-# The deck must actually roll over the window, or the sign check proves nothing (DECK.md's
+# The deck must actually roll over the window, or the sign check proves nothing (docs/DECK.md's
 # sea state 6 gives a few degrees of roll at the spot).
 MEANINGFUL_ROLL = math.radians(1.0)
 # `reference.roll` is the current `deck.roll` input when the reference source is the deck;
@@ -66,33 +66,11 @@ def ecos_parameter_set(ssp_path: Path) -> str:
     return name
 
 
-@pytest.fixture(scope="module")
-def reference_source_is_enumeration(flexgear) -> bool:
-    """libcosim (0.0.6) and Ecos (0.7.2) ignore FMI 2.0 Enumeration variables, so a bound
-    Enumeration `reference.source` never reaches the FMU in them."""
-    return flexgear.variable("reference.source").type == "Enumeration"
-
-
-# FlexGear's defaults (MODEL.md §8): the desired roll when reference.source stays sinusoid.
-AMPLITUDE = math.radians(10.0)
-FREQUENCY = 0.2
-# The sinusoid here is evaluated at t_k = k·h; Ecos sums its time in floating point (2000
-# additions of 0.01 s drift by up to ~1e-11 s), times the reference rate (<= 0.22 rad/s).
-SINUSOID_ROUNDING = 1e-11  # rad
-
-
-def assert_reference(run: dict[str, np.ndarray], times: np.ndarray, enumeration: bool) -> None:
-    """With the SSP's `reference.source = deck` binding applied, the desired roll is the gear's
-    current `deck.roll` input. libcosim (0.0.6) and Ecos (0.7.2) ignore FMI 2.0 Enumeration
-    variables (libcosim logs 'FMI 2.0 Enumeration variable type not supported'; Ecos registers no
-    such variable), so while `reference.source` is an Enumeration, as FMU.md requires, the binding
-    does not reach the gear and it tracks the paper's sinusoid: that is asserted instead, so the
-    day an engine applies the binding this test says so."""
-    if enumeration:
-        sinusoid = AMPLITUDE * np.sin(2 * math.pi * FREQUENCY * times)
-        assert np.max(np.abs(run["reference.roll"] - sinusoid)) <= SINUSOID_ROUNDING
-    else:
-        assert np.max(np.abs(run["reference.roll"] - run["deck.roll"])) <= REFERENCE_HOLD
+def assert_reference(run: dict[str, np.ndarray]) -> None:
+    """With the SSP's `reference.source = 2` (deck) binding applied, the desired roll is the
+    gear's current `deck.roll` input. `reference.source` is an Integer because libcosim (0.0.6)
+    and Ecos (0.7.2) ignore FMI 2.0 Enumerations: this asserts that the binding reaches the gear."""
+    assert np.max(np.abs(run["reference.roll"] - run["deck.roll"])) <= REFERENCE_HOLD
 
 
 def engine_times() -> np.ndarray:
@@ -159,18 +137,17 @@ def test_ecos_gear_receives_minus_the_deck_roll(ecos_run):
     assert np.max(np.abs(gear_roll + roll)) <= SIGN_EXACT
 
 
-def test_libcosim_reference(libcosim_run, reference_source_is_enumeration):
-    assert_reference(libcosim_run, engine_times(), reference_source_is_enumeration)
+def test_libcosim_reference(libcosim_run):
+    assert_reference(libcosim_run)
 
 
-def test_ecos_reference(ecos_run, reference_source_is_enumeration):
-    assert_reference(ecos_run, engine_times(), reference_source_is_enumeration)
+def test_ecos_reference(ecos_run):
+    assert_reference(ecos_run)
 
 
-def test_fmpy_master_matches_libcosim_and_ecos(libcosim_run, ecos_run, reference_source_is_enumeration):
-    """The same system stepped by the fmpy master, in the reference mode the engines ran."""
-    source = 1 if reference_source_is_enumeration else 2
-    master = run_master(stop_time=STOP, step_size=STEP, input_derivatives=False, reference_source=source)
+def test_fmpy_master_matches_libcosim_and_ecos(libcosim_run, ecos_run):
+    """The same system stepped by the fmpy master, tracking the deck as the engines do."""
+    master = run_master(stop_time=STOP, step_size=STEP, input_derivatives=False, reference_source=2)
     assert len(master.time) == STEPS + 1 and master.time[-1] == pytest.approx(STOP)
     # The master drives the same deck: its roll series is libcosim's.
     assert np.max(np.abs(master.series["roll"][1:] - libcosim_run["roll"])) <= TIME_GRID_ROUNDING

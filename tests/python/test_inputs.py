@@ -1,5 +1,5 @@
 """Inputs: first-order input derivatives extrapolate inside a step (canInterpolateInputs), and the
-deck reference source follows its inputs (MODEL.md §6)."""
+deck reference source follows its inputs (docs/MODEL.md §6)."""
 
 import math
 
@@ -44,8 +44,7 @@ DECK_ABS_TOL = 5e-7
 
 
 def test_deck_source_follows_its_inputs(flexgear):
-    md = flexgear.variable("reference.source").declaredType
-    deck = next(int(item.value) for item in md.items if item.name == "deck")
+    deck = 2  # reference.source: 1 sinusoid, 2 deck (its description, checked in test_model_description)
     amplitude, frequency = 0.17453292519943295, 0.2
     w = 2 * math.pi * frequency
     names = ["deck.roll", "deck.rollRate", "deck.rollAcceleration"]

@@ -1,4 +1,4 @@
-"""modelDescription.xml: fmpy's validation and the interface contract of FMU.md §1-§2, §4."""
+"""modelDescription.xml: fmpy's validation and the interface contract of docs/FMU.md §1-§2, §4."""
 
 import math
 import zipfile
@@ -86,12 +86,12 @@ def test_every_unit_is_defined(flexgear):
     assert used - {None} <= defined
 
 
-def test_reference_source_is_an_enumeration(flexgear):
+def test_reference_source_is_an_integer_with_its_values_documented(flexgear):
+    """An Integer (libcosim and Ecos ignore FMI 2.0 Enumerations), 1 sinusoid or 2 deck."""
     v = flexgear.variable("reference.source")
-    assert v.type == "Enumeration"
-    items = {item.name: int(item.value) for item in v.declaredType.items}
-    assert set(items) == {"sinusoid", "deck"}
-    assert int(v.start) == items["sinusoid"]
+    assert v.type == "Integer"
+    assert (int(v.min), int(v.max), int(v.start)) == (1, 2, 1)
+    assert "1 sinusoid" in v.description and "2 deck" in v.description
 
 
 def test_start_values_are_the_model_defaults(flexgear):
@@ -115,6 +115,6 @@ def test_calculated_parameters_match_closed_forms(flexgear):
         actual = {name: fmu.get(name) for name in expected}
     for name in expected:
         assert math.isclose(actual[name], expected[name], rel_tol=CLOSED_FORM_REL_TOL), (name, actual[name], expected[name])
-    # MODEL.md's derived figures, within half a unit of their last printed digit.
+    # docs/MODEL.md's derived figures, within half a unit of their last printed digit.
     assert abs(actual["gear.totalInertia"] - 0.24448083) <= 0.5e-8
     assert abs(actual["leg.naturalFrequency"] - 31.574) <= 0.5e-3

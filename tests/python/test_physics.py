@@ -1,4 +1,4 @@
-"""The default experiment and the invariants of MODEL.md §5, run through fmpy's simulate_fmu."""
+"""The default experiment and the invariants of docs/MODEL.md §5, run through fmpy's simulate_fmu."""
 
 import math
 
@@ -22,17 +22,17 @@ ZERO_RATES = {"R": np.zeros(2), "L": np.zeros(2)}
 INITIAL_REL_TOL = 1e-12
 # After the initial reference-rate mismatch (peak 7.2 mrad) the rigid error dynamics decay at
 # λ = 4/s (< 5 µrad left at 2 s); the legs' gravity torque (< 0.8 mN·m) adds at most
-# e = τ/(K_D λ) < 40 µrad. An independent RK4 integration of MODEL.md §5-§6 gives 6.9 µrad.
+# e = τ/(K_D λ) < 40 µrad. An independent RK4 integration of docs/MODEL.md §5-§6 gives 6.9 µrad.
 TRACKING_ERROR_AFTER_2S = 1e-4
 # The rigid closed form of the start-up error omits the legs' coupling and gravity torques; in an
-# independent RK4 integration of MODEL.md §5-§6 they change the peak by 0.03 %.
+# independent RK4 integration of docs/MODEL.md §5-§6 they change the peak by 0.03 %.
 PEAK_ERROR_REL_TOL = 0.01
 # The reference is evaluated in closed form: a sin(2πft) up to rounding of t.
 REFERENCE_ABS_TOL = 1e-12
 # The energy balance is integrated from the 1 kHz output samples by the trapezoid rule, from
 # BALANCE_START on: the second leg mode (311 Hz, 3 samples a period, beyond any quadrature of the
 # samples) is damped with ζ₂ = ζ·ω₂/ω₁ ≈ 0.1 (e-folding 5 ms) and gone by then. After it, the
-# quadrature error on an independent RK4 integration of MODEL.md is 1.4e-4 of ∫|P| dt.
+# quadrature error on an independent RK4 integration of docs/MODEL.md is 1.4e-4 of ∫|P| dt.
 BALANCE_START = 0.1
 ENERGY_BALANCE_REL_TOL = 1e-3
 # Conserved quantities over 2 s (≈ 63 leg periods): bounded by the solver's relative tolerance
@@ -87,7 +87,7 @@ def test_initial_outputs_match_closed_forms(default_run):
         if not math.isclose(first[name], value, rel_tol=INITIAL_REL_TOL, abs_tol=1e-15)
     }
     assert wrong == {}
-    # MODEL.md §8 states the figures: 34.2 MPa root stress, stress ratio 0.0292.
+    # docs/MODEL.md §8 states the figures: 34.2 MPa root stress, stress ratio 0.0292.
     assert math.isclose(first["legR.rootStress"], 34.2e6, rel_tol=1e-3)
     assert math.isclose(first["legR.stressRatio"], 0.0292, rel_tol=2e-3)
 
@@ -108,7 +108,7 @@ def test_tracking_error_settles(default_run):
 
 
 def test_start_up_error_matches_rigid_closed_form(default_run):
-    """e(t) = s0 (e^{-λt} − e^{-kt})/(k − λ), k = K_D/J, s0 = −a·2πf (rigid hub, MODEL.md §6)."""
+    """e(t) = s0 (e^{-λt} − e^{-kt})/(k − λ), k = K_D/J, s0 = −a·2πf (rigid hub, docs/MODEL.md §6)."""
     t = default_run["time"]
     early = t <= 1.0
     k = KD / P.controller_inertia
@@ -152,7 +152,7 @@ def test_stresses_within_the_allowable(default_run):
         np.testing.assert_allclose(ratio, default_run[f"{leg}.rootStress"] / allowable, rtol=STRESS_RATIO_REL_TOL)
 
 
-# With the controller's gains and the reference amplitude zero, u = J θ̈_d = 0 (MODEL.md §6).
+# With the controller's gains and the reference amplitude zero, u = J θ̈_d = 0 (docs/MODEL.md §6).
 NO_CONTROL = {"controller.lambda": 0.0, "controller.kd": 0.0, "controller.kp": 0.0, "reference.amplitude": 0.0}
 # An asymmetric start (both legs bent the same way, hub rolling) so that hub and legs exchange
 # energy and momentum: the invariants are then not trivially constant.

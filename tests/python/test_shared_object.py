@@ -1,4 +1,4 @@
-"""The packaged shared object is self-contained and exports the FMI 2.0 functions only (FMU.md §1)."""
+"""The packaged shared object is self-contained and exports the FMI 2.0 functions only (docs/FMU.md §1)."""
 
 import re
 import subprocess
@@ -8,7 +8,7 @@ import pytest
 
 from spec_tables import FMI2_CS_FUNCTIONS
 
-# What `ldd -r` may resolve: the C runtime and the kernel's vDSO (FMU.md §1).
+# What `ldd -r` may resolve: the C runtime and the kernel's vDSO (docs/FMU.md §1).
 ALLOWED_LIBRARIES = ("linux-vdso.so", "libc.so", "libm.so", "libgcc_s.so", "libpthread.so", "libdl.so", "ld-linux")
 # Defined dynamic symbols beyond the fmi2* functions that the linker may add. A Rust cdylib's
 # version script exports only `#[no_mangle] pub extern` items; a minimal cdylib built with this

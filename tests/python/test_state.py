@@ -1,4 +1,4 @@
-"""FMU state: get/set, serialize/deserialize (also across processes), reset (FMU.md §3)."""
+"""FMU state: get/set, serialize/deserialize (also across processes), reset (docs/FMU.md §3)."""
 
 import subprocess
 import sys
@@ -146,7 +146,7 @@ FMI2_TERMINATED = 3
 def test_a_failed_integration_is_discarded_and_rolled_back(flexgear):
     """A roll rate of 1e200 rad/s makes the state non-finite at once: fmi2DoStep answers
     fmi2Discard, the status functions say where and that the slave terminated, a further step is
-    refused, and fmi2SetFMUstate brings the instance back (FMU.md §3)."""
+    refused, and fmi2SetFMUstate brings the instance back (docs/FMU.md §3)."""
     from fmpy.fmi2 import fmi2Discard
 
     with flexgear.instance(start_values={"init.rollRate": 1e200}) as fmu:

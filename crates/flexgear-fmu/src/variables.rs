@@ -20,242 +20,109 @@ use crate::fmu::FlexGearFmu;
 const DEG: Option<&str> = Some("deg");
 const MM: Option<&str> = Some("mm");
 
-const fn real(unit: &'static str, display_unit: Option<&'static str>) -> Kind {
-    Kind::real(unit, display_unit)
-}
-
 fmi2_export::variable_table! {
     model = FlexGearFmu;
-    FUSELAGE_MASS = 1: real_parameter("fuselage.mass", "Fuselage mass (informative: the hub model's centre is fixed)", Fixed, real("kg", None).with_min(0.0), 20.0, fuselage.mass);
-    FUSELAGE_RADIUS = 2: real_parameter("fuselage.radius", "Fuselage radius: distance from the roll centre to the leg roots", Fixed, real("m", MM).with_min(0.0), 0.15, fuselage.radius);
-    FUSELAGE_INERTIA = 3: real_parameter("fuselage.inertia", "Fuselage moment of inertia about its centre", Fixed, real("kg.m2", None).with_min(0.0), 0.225, fuselage.inertia);
-    LEG_LENGTH = 10: real_parameter("leg.length", "Length l of each flexible link", Fixed, real("m", MM).with_min(0.0), 0.25, leg.length);
-    LEG_THICKNESS = 11: real_parameter("leg.thickness", "Thickness t of each link in the bending plane", Fixed, real("m", MM).with_min(0.0), 0.0025, leg.thickness);
-    LEG_WIDTH = 12: real_parameter("leg.width", "Width w of each link", Fixed, real("m", MM).with_min(0.0), 0.02, leg.width);
+    FUSELAGE_MASS = 1: real_parameter("fuselage.mass", "Fuselage mass (informative: the hub model's centre is fixed)", Fixed, Kind::real("kg", None).with_min(0.0), 20.0, fuselage.mass);
+    FUSELAGE_RADIUS = 2: real_parameter("fuselage.radius", "Fuselage radius: distance from the roll centre to the leg roots", Fixed, Kind::real("m", MM).with_min(0.0), 0.15, fuselage.radius);
+    FUSELAGE_INERTIA = 3: real_parameter("fuselage.inertia", "Fuselage moment of inertia about its centre", Fixed, Kind::real("kg.m2", None).with_min(0.0), 0.225, fuselage.inertia);
+    LEG_LENGTH = 10: real_parameter("leg.length", "Length l of each flexible link", Fixed, Kind::real("m", MM).with_min(0.0), 0.25, leg.length);
+    LEG_THICKNESS = 11: real_parameter("leg.thickness", "Thickness t of each link in the bending plane", Fixed, Kind::real("m", MM).with_min(0.0), 0.0025, leg.thickness);
+    LEG_WIDTH = 12: real_parameter("leg.width", "Width w of each link", Fixed, Kind::real("m", MM).with_min(0.0), 0.02, leg.width);
     LEG_LINKS = 13: integer_parameter("leg.links", "Number n of identical parallel links per leg (>= 1), merged into one composite beam", Fixed, Kind::INTEGER.with_min(1.0), 2, leg.links);
-    LEG_YOUNGS_MODULUS = 14: real_parameter("leg.youngsModulus", "Young's modulus E of the link material (Ti-13 default)", Fixed, real("Pa", Some("GPa")).with_min(0.0), 114e9, leg.youngs_modulus);
-    LEG_DENSITY = 15: real_parameter("leg.density", "Density of the link material", Fixed, real("kg/m3", None).with_min(0.0), 4820.0, leg.density);
-    LEG_YIELD_STRENGTH = 16: real_parameter("leg.yieldStrength", "Yield strength of the link material", Fixed, real("Pa", Some("MPa")).with_min(0.0), 1170e6, leg.yield_strength);
-    LEG_SAFETY_FACTOR = 17: real_parameter("leg.safetyFactor", "Safety factor: allowable stress = yield strength / safety factor", Fixed, real("1", None).with_min(0.0), 1.0, leg.safety_factor);
-    LEG_DAMPING_RATIO = 18: real_parameter("leg.dampingRatio", "Damping ratio of the first leg mode (stiffness-proportional damping; 0 = undamped)", Fixed, real("1", None).with_min(0.0), 0.01, leg.damping_ratio);
-    LEG_ATTACH_ANGLE = 19: real_parameter("leg.attachAngle", "Angle of the leg roots below the body x-axis (0 = paper geometry)", Fixed, real("rad", DEG), 0.0, leg.attach_angle);
-    LEG_SPLAY_ANGLE = 20: real_parameter("leg.splayAngle", "Angle of the undeformed legs below the body x-axis (0 = horizontal legs)", Fixed, real("rad", DEG), 0.0, leg.splay_angle);
-    GRAVITY = 30: real_parameter("environment.gravity", "Gravitational acceleration, acting along -y", Fixed, real("m/s2", None), 9.81, gravity);
+    LEG_YOUNGS_MODULUS = 14: real_parameter("leg.youngsModulus", "Young's modulus E of the link material (Ti-13 default)", Fixed, Kind::real("Pa", Some("GPa")).with_min(0.0), 114e9, leg.youngs_modulus);
+    LEG_DENSITY = 15: real_parameter("leg.density", "Density of the link material", Fixed, Kind::real("kg/m3", None).with_min(0.0), 4820.0, leg.density);
+    LEG_YIELD_STRENGTH = 16: real_parameter("leg.yieldStrength", "Yield strength of the link material", Fixed, Kind::real("Pa", Some("MPa")).with_min(0.0), 1170e6, leg.yield_strength);
+    LEG_SAFETY_FACTOR = 17: real_parameter("leg.safetyFactor", "Safety factor: allowable stress = yield strength / safety factor", Fixed, Kind::real("1", None).with_min(0.0), 1.0, leg.safety_factor);
+    LEG_DAMPING_RATIO = 18: real_parameter("leg.dampingRatio", "Damping ratio of the first leg mode (stiffness-proportional damping; 0 = undamped)", Fixed, Kind::real("1", None).with_min(0.0), 0.01, leg.damping_ratio);
+    LEG_ATTACH_ANGLE = 19: real_parameter("leg.attachAngle", "Angle of the leg roots below the body x-axis (0 = paper geometry)", Fixed, Kind::real("rad", DEG), 0.0, leg.attach_angle);
+    LEG_SPLAY_ANGLE = 20: real_parameter("leg.splayAngle", "Angle of the undeformed legs below the body x-axis (0 = horizontal legs)", Fixed, Kind::real("rad", DEG), 0.0, leg.splay_angle);
+    GRAVITY = 30: real_parameter("environment.gravity", "Gravitational acceleration, acting along -y", Fixed, Kind::real("m/s2", None), 9.81, gravity);
     NONLINEAR = 31: boolean_parameter("model.nonlinear", "true: full FFRF model; false: the paper's linear model (constant inertia, no velocity-quadratic terms)", Fixed, true, nonlinear);
     HOLD_ROLL = 32: boolean_parameter("model.holdRoll", "Test-rig mode: lock the fuselage roll at init.roll so only the legs move", Fixed, false, hold_roll);
-    INIT_ROLL = 40: real_parameter("init.roll", "Initial fuselage roll angle (counter-clockwise positive)", Fixed, real("rad", DEG), 0.0, init.roll);
-    INIT_ROLL_RATE = 41: real_parameter("init.rollRate", "Initial fuselage roll rate", Fixed, real("rad/s", Some("deg/s")), 0.0, init.roll_rate);
-    INIT_LEG_R_Q1 = 42: real_parameter("init.legR.q1", "Initial right-leg Ritz coordinate q1 (the (x/l)^2 shape)", Fixed, real("m", MM), 7.5e-3, init.leg_r[0]);
-    INIT_LEG_R_Q2 = 43: real_parameter("init.legR.q2", "Initial right-leg Ritz coordinate q2 (the (x/l)^3 shape)", Fixed, real("m", MM), -2.5e-3, init.leg_r[1]);
-    INIT_LEG_L_Q1 = 44: real_parameter("init.legL.q1", "Initial left-leg Ritz coordinate q1 (along the left leg's normal, which points down)", Fixed, real("m", MM), -7.5e-3, init.leg_l[0]);
-    INIT_LEG_L_Q2 = 45: real_parameter("init.legL.q2", "Initial left-leg Ritz coordinate q2", Fixed, real("m", MM), 2.5e-3, init.leg_l[1]);
+    INIT_ROLL = 40: real_parameter("init.roll", "Initial fuselage roll angle (counter-clockwise positive)", Fixed, Kind::real("rad", DEG), 0.0, init.roll);
+    INIT_ROLL_RATE = 41: real_parameter("init.rollRate", "Initial fuselage roll rate", Fixed, Kind::real("rad/s", Some("deg/s")), 0.0, init.roll_rate);
+    INIT_LEG_R_Q1 = 42: real_parameter("init.legR.q1", "Initial right-leg Ritz coordinate q1 (the (x/l)^2 shape)", Fixed, Kind::real("m", MM), 7.5e-3, init.leg_r[0]);
+    INIT_LEG_R_Q2 = 43: real_parameter("init.legR.q2", "Initial right-leg Ritz coordinate q2 (the (x/l)^3 shape)", Fixed, Kind::real("m", MM), -2.5e-3, init.leg_r[1]);
+    INIT_LEG_L_Q1 = 44: real_parameter("init.legL.q1", "Initial left-leg Ritz coordinate q1 (along the left leg's normal, which points down)", Fixed, Kind::real("m", MM), -7.5e-3, init.leg_l[0]);
+    INIT_LEG_L_Q2 = 45: real_parameter("init.legL.q2", "Initial left-leg Ritz coordinate q2", Fixed, Kind::real("m", MM), 2.5e-3, init.leg_l[1]);
     REFERENCE_SOURCE = 50: integer_parameter_via("reference.source", "Desired-roll source: 1 sinusoid (the paper's a sin(2 pi f t)), 2 deck (the inputs deck.roll, deck.rollRate, deck.rollAcceleration)", Fixed, Kind::INTEGER.with_min(1.0).with_max(2.0), 1, ReferenceSource::index, ReferenceSource::from_index, reference.source);
-    REFERENCE_AMPLITUDE = 51: real_parameter("reference.amplitude", "Amplitude a of the sinusoidal desired roll", Tunable, real("rad", DEG), 0.17453292519943295, reference.amplitude);
-    REFERENCE_FREQUENCY = 52: real_parameter("reference.frequency", "Frequency f of the sinusoidal desired roll (>= 0)", Tunable, real("Hz", None).with_min(0.0), 0.2, reference.frequency);
-    CONTROLLER_LAMBDA = 60: real_parameter("controller.lambda", "Reference-velocity gain lambda (>= 0)", Tunable, real("1/s", None).with_min(0.0), 4.0, controller.lambda);
-    CONTROLLER_KD = 61: real_parameter("controller.kd", "Derivative gain K_D (>= 0)", Tunable, real("N.m.s/rad", None).with_min(0.0), 5.0, controller.kd);
-    CONTROLLER_KP = 62: real_parameter("controller.kp", "Proportional gain K_P (>= 0; 0 = pure reference-velocity form)", Tunable, real("N.m/rad", None).with_min(0.0), 0.0, controller.kp);
-    CONTROLLER_TORQUE_LIMIT = 63: real_parameter("controller.torqueLimit", "Symmetric saturation of the control torque (>= 0)", Tunable, real("N.m", None).with_min(0.0), 100.0, controller.torque_limit);
-    SOLVER_RELATIVE_TOLERANCE = 70: real_parameter("solver.relativeTolerance", "Relative tolerance of the integrator's local error (fmi2SetupExperiment's tolerance overrides it)", Tunable, real("1", None).with_min(0.0).with_max(1.0), 1e-8, solver.relative_tolerance);
-    SOLVER_ABSOLUTE_TOLERANCE = 71: real_parameter("solver.absoluteTolerance", "Absolute tolerance of the local error, in state units (rad, m, rad/s, m/s)", Tunable, real("1", None).with_min(0.0), 1e-8, solver.absolute_tolerance);
-    SOLVER_MAX_STEP = 72: real_parameter("solver.maxStep", "Largest internal integration step", Tunable, real("s", None).with_min(0.0), 0.1, solver.max_step);
-    DECK_ROLL = 100: input("deck.roll", "Desired roll when reference.source = deck (FlexGear frame: = -ship roll)", real("rad", DEG), deck_roll);
-    DECK_ROLL_RATE = 101: input("deck.rollRate", "Rate of deck.roll", real("rad/s", Some("deg/s")), deck_roll_rate);
-    DECK_ROLL_ACCELERATION = 102: input("deck.rollAcceleration", "Acceleration of deck.roll", real("rad/s2", None), deck_roll_acceleration);
-    DISTURBANCE_TORQUE = 103: input("disturbance.torque", "External torque on the fuselage, counter-clockwise positive", real("N.m", None), disturbance_torque);
-    ROLL = 200: output("fuselage.roll", "Fuselage roll angle theta (counter-clockwise positive)", real("rad", DEG), roll);
-    ROLL_RATE = 201: output("fuselage.rollRate", "Fuselage roll rate", real("rad/s", Some("deg/s")), roll_rate);
-    ROLL_ACCELERATION = 202: output("fuselage.rollAcceleration", "Fuselage roll acceleration", real("rad/s2", None), roll_acceleration);
-    REFERENCE_ROLL = 203: output("reference.roll", "Desired roll theta_d", real("rad", DEG), reference_roll);
-    REFERENCE_ROLL_RATE = 204: output("reference.rollRate", "Desired roll rate", real("rad/s", Some("deg/s")), reference_rate);
-    CONTROL_TORQUE = 205: output("control.torque", "Saturated control torque u on the fuselage", real("N.m", None), control_torque);
-    CONTROL_ERROR = 206: output("control.error", "Tracking error theta - theta_d", real("rad", DEG), control_error);
-    LEG_R_Q1 = 210: output("legR.q1", "Right-leg Ritz coordinate q1", real("m", MM), legs[0].q[0]);
-    LEG_R_Q2 = 211: output("legR.q2", "Right-leg Ritz coordinate q2", real("m", MM), legs[0].q[1]);
-    LEG_R_Q1RATE = 212: output("legR.q1Rate", "Rate of legR.q1", real("m/s", None), legs[0].q_rate[0]);
-    LEG_R_Q2RATE = 213: output("legR.q2Rate", "Rate of legR.q2", real("m/s", None), legs[0].q_rate[1]);
-    LEG_R_TIP_DEFLECTION = 214: output("legR.tipDeflection", "Right tip deflection along the leg normal (up for the paper geometry)", real("m", MM), legs[0].tip_deflection);
-    LEG_R_TIP_SLOPE = 215: output("legR.tipSlope", "Right tip slope relative to the undeformed leg", real("rad", DEG), legs[0].tip_slope);
-    LEG_R_ROOT_MOMENT = 216: output("legR.rootMoment", "Bending moment at the right leg's root (whole leg)", real("N.m", None), legs[0].root_moment);
-    LEG_R_ROOT_STRESS = 217: output("legR.rootStress", "Bending stress at the right leg's root (each link)", real("Pa", Some("MPa")), legs[0].root_stress);
-    LEG_R_STRESS_RATIO = 218: output("legR.stressRatio", "Right root stress over the allowable stress (>= 1 means yield)", real("1", None), legs[0].stress_ratio);
-    LEG_L_Q1 = 220: output("legL.q1", "Left-leg Ritz coordinate q1", real("m", MM), legs[1].q[0]);
-    LEG_L_Q2 = 221: output("legL.q2", "Left-leg Ritz coordinate q2", real("m", MM), legs[1].q[1]);
-    LEG_L_Q1RATE = 222: output("legL.q1Rate", "Rate of legL.q1", real("m/s", None), legs[1].q_rate[0]);
-    LEG_L_Q2RATE = 223: output("legL.q2Rate", "Rate of legL.q2", real("m/s", None), legs[1].q_rate[1]);
-    LEG_L_TIP_DEFLECTION = 224: output("legL.tipDeflection", "Left tip deflection along the leg normal (down for the paper geometry)", real("m", MM), legs[1].tip_deflection);
-    LEG_L_TIP_SLOPE = 225: output("legL.tipSlope", "Left tip slope relative to the undeformed leg", real("rad", DEG), legs[1].tip_slope);
-    LEG_L_ROOT_MOMENT = 226: output("legL.rootMoment", "Bending moment at the left leg's root (whole leg)", real("N.m", None), legs[1].root_moment);
-    LEG_L_ROOT_STRESS = 227: output("legL.rootStress", "Bending stress at the left leg's root (each link)", real("Pa", Some("MPa")), legs[1].root_stress);
-    LEG_L_STRESS_RATIO = 228: output("legL.stressRatio", "Left root stress over the allowable stress (>= 1 means yield)", real("1", None), legs[1].stress_ratio);
-    ENERGY_KINETIC = 230: output("energy.kinetic", "Kinetic energy T of fuselage and legs", real("J", None), kinetic_energy);
-    ENERGY_POTENTIAL = 231: output("energy.potential", "Elastic energy plus the legs' gravity potential (from the centre's height)", real("J", None), potential_energy);
-    ENERGY_TOTAL = 232: output("energy.total", "energy.kinetic + energy.potential", real("J", None), total_energy);
-    ANGULAR_MOMENTUM = 233: output("angularMomentum", "Angular momentum about the fuselage centre", real("kg.m2/s", None), angular_momentum);
-    POWER_INPUT = 234: output("power.input", "Power of control and disturbance torques, (u + tau) * rollRate", real("W", None), input_power);
-    POWER_DISSIPATED = 235: output("power.dissipated", "Power dissipated by structural damping in the legs", real("W", None), dissipated_power);
-    GRAVITY_TORQUE = 236: output("gravity.torque", "Torque of gravity on the legs about the centre", real("N.m", None), gravity_torque);
-    GEAR_TOTAL_INERTIA = 300: calculated("gear.totalInertia", "J = fuselage inertia + undeformed legs about the centre (the controller's inertia)", real("kg.m2", None), FlexGearFmu::gear_total_inertia);
-    LEG_NATURAL_FREQUENCY = 301: calculated("leg.naturalFrequency", "First natural frequency of the clamped leg (Ritz)", real("Hz", None), FlexGearFmu::leg_natural_frequency);
-    LEG_MASS = 302: calculated("leg.mass", "Mass of one leg (all its links)", real("kg", None), FlexGearFmu::leg_mass);
-    LEG_MAX_TIP_SLOPE = 303: calculated("leg.maxTipSlope", "Stress-limited tip slope of a link under a pure end moment (paper Eq. 23)", real("rad", DEG), FlexGearFmu::leg_max_tip_slope);
-    GEAR_MAX_GROUND_ANGLE = 304: calculated("gear.maxGroundAngle", "Largest ground angle the legs reach at leg.maxTipSlope (PRB 1R, rigid offset = leg.length)", real("rad", DEG), FlexGearFmu::gear_max_ground_angle);
-}
-
-const fn unit(
-    name: &'static str,
-    base: BaseUnit,
-    display_units: &'static [DisplayUnit],
-) -> UnitDefinition {
-    UnitDefinition {
-        name,
-        base,
-        display_units,
-    }
+    REFERENCE_AMPLITUDE = 51: real_parameter("reference.amplitude", "Amplitude a of the sinusoidal desired roll", Tunable, Kind::real("rad", DEG), 0.17453292519943295, reference.amplitude);
+    REFERENCE_FREQUENCY = 52: real_parameter("reference.frequency", "Frequency f of the sinusoidal desired roll (>= 0)", Tunable, Kind::real("Hz", None).with_min(0.0), 0.2, reference.frequency);
+    CONTROLLER_LAMBDA = 60: real_parameter("controller.lambda", "Reference-velocity gain lambda (>= 0)", Tunable, Kind::real("1/s", None).with_min(0.0), 4.0, controller.lambda);
+    CONTROLLER_KD = 61: real_parameter("controller.kd", "Derivative gain K_D (>= 0)", Tunable, Kind::real("N.m.s/rad", None).with_min(0.0), 5.0, controller.kd);
+    CONTROLLER_KP = 62: real_parameter("controller.kp", "Proportional gain K_P (>= 0; 0 = pure reference-velocity form)", Tunable, Kind::real("N.m/rad", None).with_min(0.0), 0.0, controller.kp);
+    CONTROLLER_TORQUE_LIMIT = 63: real_parameter("controller.torqueLimit", "Symmetric saturation of the control torque (>= 0)", Tunable, Kind::real("N.m", None).with_min(0.0), 100.0, controller.torque_limit);
+    SOLVER_RELATIVE_TOLERANCE = 70: real_parameter("solver.relativeTolerance", "Relative tolerance of the integrator's local error (fmi2SetupExperiment's tolerance overrides it)", Tunable, Kind::real("1", None).with_min(0.0).with_max(1.0), 1e-8, solver.relative_tolerance);
+    SOLVER_ABSOLUTE_TOLERANCE = 71: real_parameter("solver.absoluteTolerance", "Absolute tolerance of the local error, in state units (rad, m, rad/s, m/s)", Tunable, Kind::real("1", None).with_min(0.0), 1e-8, solver.absolute_tolerance);
+    SOLVER_MAX_STEP = 72: real_parameter("solver.maxStep", "Largest internal integration step", Tunable, Kind::real("s", None).with_min(0.0), 0.1, solver.max_step);
+    DECK_ROLL = 100: input("deck.roll", "Desired roll when reference.source = deck (FlexGear frame: = -ship roll)", Kind::real("rad", DEG), deck_roll);
+    DECK_ROLL_RATE = 101: input("deck.rollRate", "Rate of deck.roll", Kind::real("rad/s", Some("deg/s")), deck_roll_rate);
+    DECK_ROLL_ACCELERATION = 102: input("deck.rollAcceleration", "Acceleration of deck.roll", Kind::real("rad/s2", None), deck_roll_acceleration);
+    DISTURBANCE_TORQUE = 103: input("disturbance.torque", "External torque on the fuselage, counter-clockwise positive", Kind::real("N.m", None), disturbance_torque);
+    ROLL = 200: output("fuselage.roll", "Fuselage roll angle theta (counter-clockwise positive)", Kind::real("rad", DEG), roll);
+    ROLL_RATE = 201: output("fuselage.rollRate", "Fuselage roll rate", Kind::real("rad/s", Some("deg/s")), roll_rate);
+    ROLL_ACCELERATION = 202: output("fuselage.rollAcceleration", "Fuselage roll acceleration", Kind::real("rad/s2", None), roll_acceleration);
+    REFERENCE_ROLL = 203: output("reference.roll", "Desired roll theta_d", Kind::real("rad", DEG), reference_roll);
+    REFERENCE_ROLL_RATE = 204: output("reference.rollRate", "Desired roll rate", Kind::real("rad/s", Some("deg/s")), reference_rate);
+    CONTROL_TORQUE = 205: output("control.torque", "Saturated control torque u on the fuselage", Kind::real("N.m", None), control_torque);
+    CONTROL_ERROR = 206: output("control.error", "Tracking error theta - theta_d", Kind::real("rad", DEG), control_error);
+    LEG_R_Q1 = 210: output("legR.q1", "Right-leg Ritz coordinate q1", Kind::real("m", MM), legs[0].q[0]);
+    LEG_R_Q2 = 211: output("legR.q2", "Right-leg Ritz coordinate q2", Kind::real("m", MM), legs[0].q[1]);
+    LEG_R_Q1RATE = 212: output("legR.q1Rate", "Rate of legR.q1", Kind::real("m/s", None), legs[0].q_rate[0]);
+    LEG_R_Q2RATE = 213: output("legR.q2Rate", "Rate of legR.q2", Kind::real("m/s", None), legs[0].q_rate[1]);
+    LEG_R_TIP_DEFLECTION = 214: output("legR.tipDeflection", "Right tip deflection along the leg normal (up for the paper geometry)", Kind::real("m", MM), legs[0].tip_deflection);
+    LEG_R_TIP_SLOPE = 215: output("legR.tipSlope", "Right tip slope relative to the undeformed leg", Kind::real("rad", DEG), legs[0].tip_slope);
+    LEG_R_ROOT_MOMENT = 216: output("legR.rootMoment", "Bending moment at the right leg's root (whole leg)", Kind::real("N.m", None), legs[0].root_moment);
+    LEG_R_ROOT_STRESS = 217: output("legR.rootStress", "Bending stress at the right leg's root (each link)", Kind::real("Pa", Some("MPa")), legs[0].root_stress);
+    LEG_R_STRESS_RATIO = 218: output("legR.stressRatio", "Right root stress over the allowable stress (>= 1 means yield)", Kind::real("1", None), legs[0].stress_ratio);
+    LEG_L_Q1 = 220: output("legL.q1", "Left-leg Ritz coordinate q1", Kind::real("m", MM), legs[1].q[0]);
+    LEG_L_Q2 = 221: output("legL.q2", "Left-leg Ritz coordinate q2", Kind::real("m", MM), legs[1].q[1]);
+    LEG_L_Q1RATE = 222: output("legL.q1Rate", "Rate of legL.q1", Kind::real("m/s", None), legs[1].q_rate[0]);
+    LEG_L_Q2RATE = 223: output("legL.q2Rate", "Rate of legL.q2", Kind::real("m/s", None), legs[1].q_rate[1]);
+    LEG_L_TIP_DEFLECTION = 224: output("legL.tipDeflection", "Left tip deflection along the leg normal (down for the paper geometry)", Kind::real("m", MM), legs[1].tip_deflection);
+    LEG_L_TIP_SLOPE = 225: output("legL.tipSlope", "Left tip slope relative to the undeformed leg", Kind::real("rad", DEG), legs[1].tip_slope);
+    LEG_L_ROOT_MOMENT = 226: output("legL.rootMoment", "Bending moment at the left leg's root (whole leg)", Kind::real("N.m", None), legs[1].root_moment);
+    LEG_L_ROOT_STRESS = 227: output("legL.rootStress", "Bending stress at the left leg's root (each link)", Kind::real("Pa", Some("MPa")), legs[1].root_stress);
+    LEG_L_STRESS_RATIO = 228: output("legL.stressRatio", "Left root stress over the allowable stress (>= 1 means yield)", Kind::real("1", None), legs[1].stress_ratio);
+    ENERGY_KINETIC = 230: output("energy.kinetic", "Kinetic energy T of fuselage and legs", Kind::real("J", None), kinetic_energy);
+    ENERGY_POTENTIAL = 231: output("energy.potential", "Elastic energy plus the legs' gravity potential (from the centre's height)", Kind::real("J", None), potential_energy);
+    ENERGY_TOTAL = 232: output("energy.total", "energy.kinetic + energy.potential", Kind::real("J", None), total_energy);
+    ANGULAR_MOMENTUM = 233: output("angularMomentum", "Angular momentum about the fuselage centre", Kind::real("kg.m2/s", None), angular_momentum);
+    POWER_INPUT = 234: output("power.input", "Power of control and disturbance torques, (u + tau) * rollRate", Kind::real("W", None), input_power);
+    POWER_DISSIPATED = 235: output("power.dissipated", "Power dissipated by structural damping in the legs", Kind::real("W", None), dissipated_power);
+    GRAVITY_TORQUE = 236: output("gravity.torque", "Torque of gravity on the legs about the centre", Kind::real("N.m", None), gravity_torque);
+    GEAR_TOTAL_INERTIA = 300: calculated("gear.totalInertia", "J = fuselage inertia + undeformed legs about the centre (the controller's inertia)", Kind::real("kg.m2", None), FlexGearFmu::gear_total_inertia);
+    LEG_NATURAL_FREQUENCY = 301: calculated("leg.naturalFrequency", "First natural frequency of the clamped leg (Ritz)", Kind::real("Hz", None), FlexGearFmu::leg_natural_frequency);
+    LEG_MASS = 302: calculated("leg.mass", "Mass of one leg (all its links)", Kind::real("kg", None), FlexGearFmu::leg_mass);
+    LEG_MAX_TIP_SLOPE = 303: calculated("leg.maxTipSlope", "Stress-limited tip slope of a link under a pure end moment (paper Eq. 23)", Kind::real("rad", DEG), FlexGearFmu::leg_max_tip_slope);
+    GEAR_MAX_GROUND_ANGLE = 304: calculated("gear.maxGroundAngle", "Largest ground angle the legs reach at leg.maxTipSlope (PRB 1R, rigid offset = leg.length)", Kind::real("rad", DEG), FlexGearFmu::gear_max_ground_angle);
 }
 
 const ONE: BaseUnit = BaseUnit::ONE;
-const DEG_DISPLAY: &[DisplayUnit] = &[DisplayUnit {
-    name: "deg",
-    factor: 57.29577951308232,
-    offset: 0.0,
-}];
-const DEG_PER_S_DISPLAY: &[DisplayUnit] = &[DisplayUnit {
-    name: "deg/s",
-    factor: 57.29577951308232,
-    offset: 0.0,
-}];
 
 /// Every unit the table uses, with SI base-unit exponents (FMI 2.0 §2.2.2).
+#[rustfmt::skip]
 pub static UNITS: &[UnitDefinition] = &[
-    unit("1", ONE, &[]),
-    unit("1/s", BaseUnit { s: -1, ..ONE }, &[]),
-    unit("Hz", BaseUnit { s: -1, ..ONE }, &[]),
-    unit(
-        "J",
-        BaseUnit {
-            kg: 1,
-            m: 2,
-            s: -2,
-            ..ONE
-        },
-        &[],
-    ),
-    unit(
-        "N.m",
-        BaseUnit {
-            kg: 1,
-            m: 2,
-            s: -2,
-            ..ONE
-        },
-        &[],
-    ),
-    unit(
-        "N.m.s/rad",
-        BaseUnit {
-            kg: 1,
-            m: 2,
-            s: -1,
-            rad: -1,
-            ..ONE
-        },
-        &[],
-    ),
-    unit(
-        "N.m/rad",
-        BaseUnit {
-            kg: 1,
-            m: 2,
-            s: -2,
-            rad: -1,
-            ..ONE
-        },
-        &[],
-    ),
-    unit(
-        "Pa",
-        BaseUnit {
-            kg: 1,
-            m: -1,
-            s: -2,
-            ..ONE
-        },
-        &[
-            DisplayUnit {
-                name: "MPa",
-                factor: 1e-6,
-                offset: 0.0,
-            },
-            DisplayUnit {
-                name: "GPa",
-                factor: 1e-9,
-                offset: 0.0,
-            },
-        ],
-    ),
-    unit(
-        "W",
-        BaseUnit {
-            kg: 1,
-            m: 2,
-            s: -3,
-            ..ONE
-        },
-        &[],
-    ),
-    unit("kg", BaseUnit { kg: 1, ..ONE }, &[]),
-    unit("kg.m2", BaseUnit { kg: 1, m: 2, ..ONE }, &[]),
-    unit(
-        "kg.m2/s",
-        BaseUnit {
-            kg: 1,
-            m: 2,
-            s: -1,
-            ..ONE
-        },
-        &[],
-    ),
-    unit(
-        "kg/m3",
-        BaseUnit {
-            kg: 1,
-            m: -3,
-            ..ONE
-        },
-        &[],
-    ),
-    unit(
-        "m",
-        BaseUnit { m: 1, ..ONE },
-        &[DisplayUnit {
-            name: "mm",
-            factor: 1e3,
-            offset: 0.0,
-        }],
-    ),
-    unit("m/s", BaseUnit { m: 1, s: -1, ..ONE }, &[]),
-    unit("m/s2", BaseUnit { m: 1, s: -2, ..ONE }, &[]),
-    unit("rad", BaseUnit { rad: 1, ..ONE }, DEG_DISPLAY),
-    unit(
-        "rad/s",
-        BaseUnit {
-            rad: 1,
-            s: -1,
-            ..ONE
-        },
-        DEG_PER_S_DISPLAY,
-    ),
-    unit(
-        "rad/s2",
-        BaseUnit {
-            rad: 1,
-            s: -2,
-            ..ONE
-        },
-        &[],
-    ),
-    unit("s", BaseUnit { s: 1, ..ONE }, &[]),
+    UnitDefinition::new("1", ONE, &[]),
+    UnitDefinition::new("1/s", BaseUnit { s: -1, ..ONE }, &[]),
+    UnitDefinition::new("Hz", BaseUnit { s: -1, ..ONE }, &[]),
+    UnitDefinition::new("J", BaseUnit { kg: 1, m: 2, s: -2, ..ONE }, &[]),
+    UnitDefinition::new("N.m", BaseUnit { kg: 1, m: 2, s: -2, ..ONE }, &[]),
+    UnitDefinition::new("N.m.s/rad", BaseUnit { kg: 1, m: 2, s: -1, rad: -1, ..ONE }, &[]),
+    UnitDefinition::new("N.m/rad", BaseUnit { kg: 1, m: 2, s: -2, rad: -1, ..ONE }, &[]),
+    UnitDefinition::new("Pa", BaseUnit { kg: 1, m: -1, s: -2, ..ONE }, &[DisplayUnit { name: "MPa", factor: 1e-6, offset: 0.0 }, DisplayUnit { name: "GPa", factor: 1e-9, offset: 0.0 }]),
+    UnitDefinition::new("W", BaseUnit { kg: 1, m: 2, s: -3, ..ONE }, &[]),
+    UnitDefinition::new("kg", BaseUnit { kg: 1, ..ONE }, &[]),
+    UnitDefinition::new("kg.m2", BaseUnit { kg: 1, m: 2, ..ONE }, &[]),
+    UnitDefinition::new("kg.m2/s", BaseUnit { kg: 1, m: 2, s: -1, ..ONE }, &[]),
+    UnitDefinition::new("kg/m3", BaseUnit { kg: 1, m: -3, ..ONE }, &[]),
+    UnitDefinition::new("m", BaseUnit { m: 1, ..ONE }, &[DisplayUnit { name: "mm", factor: 1e3, offset: 0.0 }]),
+    UnitDefinition::new("m/s", BaseUnit { m: 1, s: -1, ..ONE }, &[]),
+    UnitDefinition::new("m/s2", BaseUnit { m: 1, s: -2, ..ONE }, &[]),
+    UnitDefinition::new("rad", BaseUnit { rad: 1, ..ONE }, &[DisplayUnit::degrees("deg")]),
+    UnitDefinition::new("rad/s", BaseUnit { rad: 1, s: -1, ..ONE }, &[DisplayUnit::degrees("deg/s")]),
+    UnitDefinition::new("rad/s2", BaseUnit { rad: 1, s: -2, ..ONE }, &[]),
+    UnitDefinition::new("s", BaseUnit { s: 1, ..ONE }, &[]),
 ];
 
 /// Everything `modelDescription.xml` says about FlexGear.

@@ -127,6 +127,19 @@ fn every_unit_and_display_unit_is_defined() {
     }
 }
 
+/// The parameters docs/FMU.md §4 makes tunable (all others are fixed).
+const TUNABLE: [&str; 9] = [
+    "controller.lambda",
+    "controller.kd",
+    "controller.kp",
+    "controller.torqueLimit",
+    "reference.amplitude",
+    "reference.frequency",
+    "solver.relativeTolerance",
+    "solver.absoluteTolerance",
+    "solver.maxStep",
+];
+
 #[test]
 fn the_contract_names_of_fmu_md_are_all_there() {
     let names: HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
@@ -154,15 +167,6 @@ fn the_contract_names_of_fmu_md_are_all_there() {
         "init.legL.q1",
         "init.legL.q2",
         "reference.source",
-        "controller.lambda",
-        "controller.kd",
-        "controller.kp",
-        "controller.torqueLimit",
-        "reference.amplitude",
-        "reference.frequency",
-        "solver.relativeTolerance",
-        "solver.absoluteTolerance",
-        "solver.maxStep",
         "deck.roll",
         "deck.rollRate",
         "deck.rollAcceleration",
@@ -202,25 +206,15 @@ fn the_contract_names_of_fmu_md_are_all_there() {
         })
         .collect();
     required.extend(legs.iter().map(String::as_str));
+    required.extend(TUNABLE);
     for name in required {
         assert!(names.contains(name), "missing {name}");
     }
-    let tunable = [
-        "controller.lambda",
-        "controller.kd",
-        "controller.kp",
-        "controller.torqueLimit",
-        "reference.amplitude",
-        "reference.frequency",
-        "solver.relativeTolerance",
-        "solver.absoluteTolerance",
-        "solver.maxStep",
-    ];
     for v in VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Parameter)
     {
-        let expected = if tunable.contains(&v.name) {
+        let expected = if TUNABLE.contains(&v.name) {
             Variability::Tunable
         } else {
             Variability::Fixed
@@ -259,7 +253,7 @@ fn start_values_are_the_model_defaults_and_every_variable_answers() {
             other => panic!("{}: unexpected {other:?}", v.name),
         }
     }
-    // The table's defaults are those of MODEL.md §8 as the physics core has them.
+    // The table's defaults are those of docs/MODEL.md §8 as the physics core has them.
     let p = Params::default();
     for (vr, expected) in [
         (vr::FUSELAGE_INERTIA, p.fuselage.inertia),
@@ -328,11 +322,7 @@ fn fixed_parameters_outputs_and_calculated_parameters_are_guarded() {
 fn every_validation_rule_reaches_the_importer_with_its_message() {
     let cases: &[(u32, f64, &str)] = &[
         // Below the table's `min`: refused by the layer, from the table.
-        (
-            vr::LEG_LENGTH,
-            -1.0,
-            "leg.length = -1 is below its minimum 0",
-        ),
+        (vr::LEG_LENGTH, -1.0, "leg.length must be >= 0, got -1"),
         // At the inclusive `min` 0 of a positive quantity: refused by the
         // model's own rule.
         (vr::LEG_LENGTH, 0.0, "leg.length must be > 0, got 0"),
@@ -340,7 +330,7 @@ fn every_validation_rule_reaches_the_importer_with_its_message() {
         (
             vr::FUSELAGE_INERTIA,
             -0.2,
-            "fuselage.inertia = -0.2 is below its minimum 0",
+            "fuselage.inertia must be >= 0, got -0.2",
         ),
         (
             vr::LEG_SAFETY_FACTOR,
@@ -350,22 +340,22 @@ fn every_validation_rule_reaches_the_importer_with_its_message() {
         (
             vr::LEG_DAMPING_RATIO,
             -0.01,
-            "leg.dampingRatio = -0.01 is below its minimum 0",
+            "leg.dampingRatio must be >= 0, got -0.01",
         ),
         (
             vr::CONTROLLER_KD,
             -5.0,
-            "controller.kd = -5 is below its minimum 0",
+            "controller.kd must be >= 0, got -5",
         ),
         (
             vr::CONTROLLER_TORQUE_LIMIT,
             -1.0,
-            "controller.torqueLimit = -1 is below its minimum 0",
+            "controller.torqueLimit must be >= 0, got -1",
         ),
         (
             vr::SOLVER_RELATIVE_TOLERANCE,
             2.0,
-            "solver.relativeTolerance = 2 is above its maximum 1",
+            "solver.relativeTolerance must be <= 1, got 2",
         ),
         (
             vr::SOLVER_RELATIVE_TOLERANCE,

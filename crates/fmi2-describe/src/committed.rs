@@ -1,20 +1,22 @@
-//! The published files of an FMU, committed under `modelDescription/<Id>/`
-//! (`modelDescription.xml` and `documentation/index.html`, laid out as inside
-//! the `.fmu`), and the check that keeps them equal to what the variable
-//! table gives.
+//! An FMU's published files, written from its variable table by its own
+//! test `tests/model_description.rs` (one line,
+//! [`committed_files_test!`](crate::committed_files_test)):
+//!
+//! - the committed `modelDescription/<Id>/modelDescription.xml`, which the
+//!   test checks (fails while it is stale) or, with
+//!   `UPDATE_MODEL_DESCRIPTIONS=1`, rewrites:
+//!
+//!   ```text
+//!   UPDATE_MODEL_DESCRIPTIONS=1 cargo test --workspace --test model_description
+//!   ```
+//!
+//! - with `FMI2_PUBLISH_DIR=<dir>`, also `<dir>/modelDescription.xml` and
+//!   `<dir>/documentation/index.html`, laid out as inside the `.fmu`: what
+//!   `build-fmu` packs.
 //!
 //! The FMU crates export their `fmi2*` symbols unconditionally, so no binary
-//! can link two of them: `build-fmu` therefore packs these committed files,
-//! and each FMU crate's test `tests/model_description.rs` (one line,
-//! [`committed_files_test!`]) fails while they are stale. With
-//! `UPDATE_MODEL_DESCRIPTIONS=1` the same test rewrites them:
-//!
-//! ```text
-//! UPDATE_MODEL_DESCRIPTIONS=1 cargo test --workspace --test model_description
-//! ```
-//!
-//! The binary checks the GUID of the committed description in
-//! `fmi2Instantiate`, so a stale copy that escaped the test is refused there.
+//! can link two of them; `build-fmu` therefore runs each FMU crate's test to
+//! publish its files instead of linking its table.
 
 use std::path::{Path, PathBuf};
 
@@ -31,22 +33,21 @@ pub const REGENERATE_COMMAND: &str =
 /// The environment variable that turns the check into a rewrite.
 pub const UPDATE_VARIABLE: &str = "UPDATE_MODEL_DESCRIPTIONS";
 
-/// The folder of model `id`'s published files below the workspace root.
-pub fn folder(workspace_root: &Path, id: &str) -> PathBuf {
-    workspace_root.join("modelDescription").join(id)
-}
+/// The environment variable naming a folder to publish the files into.
+pub const PUBLISH_VARIABLE: &str = "FMI2_PUBLISH_DIR";
 
-/// `modelDescription.xml` of model `id`.
+/// The committed `modelDescription.xml` of model `id`.
 pub fn model_description_path(workspace_root: &Path, id: &str) -> PathBuf {
-    folder(workspace_root, id).join("modelDescription.xml")
+    workspace_root
+        .join("modelDescription")
+        .join(id)
+        .join("modelDescription.xml")
 }
 
-/// `documentation/index.html` of model `id`.
-pub fn documentation_path(workspace_root: &Path, id: &str) -> PathBuf {
-    folder(workspace_root, id)
-        .join("documentation")
-        .join("index.html")
-}
+/// Where in a published folder (and in the `.fmu`) each file goes.
+pub const PUBLISHED_DESCRIPTION: &str = "modelDescription.xml";
+/// See [`PUBLISHED_DESCRIPTION`].
+pub const PUBLISHED_DOCUMENTATION: &str = "documentation/index.html";
 
 /// The workspace root: the nearest ancestor of `start` with a
 /// `modelDescription/` folder.
@@ -64,8 +65,8 @@ pub fn workspace_root(start: &Path) -> Result<PathBuf, String> {
 }
 
 /// Checks (or, with [`UPDATE_VARIABLE`] set to `1`, rewrites) the committed
-/// description and documentation of `M` below the workspace that contains
-/// `crate_dir`.
+/// description of `M` below the workspace that contains `crate_dir`, and
+/// with [`PUBLISH_VARIABLE`] set publishes description and documentation.
 pub fn check_or_update<M: Fmi2Model>(
     crate_dir: &Path,
     prose: &ModelDocumentation,
@@ -76,17 +77,16 @@ pub fn check_or_update<M: Fmi2Model>(
     let xml = write_model_description(info, &guid).map_err(|e| format!("{id}: {e}"))?;
     let html = write_documentation(info, &guid, prose).map_err(|e| format!("{id}: {e}"))?;
     let root = workspace_root(crate_dir)?;
-    let files = [
-        (model_description_path(&root, id), xml),
-        (documentation_path(&root, id), html),
-    ];
-    let update = std::env::var(UPDATE_VARIABLE).is_ok_and(|v| v == "1");
-    for (path, expected) in &files {
-        if update {
-            write(path, expected)?;
-        } else {
-            check_committed(path, expected, REGENERATE_COMMAND)?;
-        }
+    let committed = model_description_path(&root, id);
+    if std::env::var(UPDATE_VARIABLE).is_ok_and(|v| v == "1") {
+        write(&committed, &xml)?;
+    } else {
+        check_committed(&committed, &xml, REGENERATE_COMMAND)?;
+    }
+    if let Some(dir) = std::env::var_os(PUBLISH_VARIABLE) {
+        let dir = PathBuf::from(dir);
+        write(&dir.join(PUBLISHED_DESCRIPTION), &xml)?;
+        write(&dir.join(PUBLISHED_DOCUMENTATION), &html)?;
     }
     Ok(())
 }

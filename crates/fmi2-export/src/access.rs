@@ -87,7 +87,7 @@ pub fn check_settable(variable: &Variable, state: State) -> Result<(), String> {
 pub fn check_real(variable: &Variable, value: f64) -> Result<(), String> {
     let name = variable.name;
     if !value.is_finite() {
-        return Err(format!("{name} = {value} must be finite"));
+        return Err(format!("{name} must be finite, got {value}"));
     }
     if let Kind::Real { min, max, .. } = variable.kind {
         check_bounds(name, value, min, max)?;
@@ -111,7 +111,7 @@ pub fn check_integer(info: &ModelInfo, variable: &Variable, value: i32) -> Resul
                 Ok(())
             } else {
                 Err(format!(
-                    "{name} = {value} is not an item of enumeration {type_name} (1..={items})"
+                    "{name} must be an item of enumeration {type_name} (1..={items}), got {value}"
                 ))
             }
         }
@@ -126,10 +126,10 @@ fn check_bounds<T: PartialOrd + std::fmt::Display>(
     max: Option<T>,
 ) -> Result<(), String> {
     if let Some(min) = min.filter(|min| value < *min) {
-        return Err(format!("{name} = {value} is below its minimum {min}"));
+        return Err(format!("{name} must be >= {min}, got {value}"));
     }
     if let Some(max) = max.filter(|max| value > *max) {
-        return Err(format!("{name} = {value} is above its maximum {max}"));
+        return Err(format!("{name} must be <= {max}, got {value}"));
     }
     Ok(())
 }
@@ -173,16 +173,7 @@ mod tests {
                 step_size: 0.1,
                 tolerance: None,
             },
-            capabilities: CoSimulationCapabilities {
-                can_handle_variable_communication_step_size: true,
-                can_interpolate_inputs: false,
-                max_output_derivative_order: 0,
-                can_get_and_set_fmu_state: true,
-                can_serialize_fmu_state: true,
-                provides_directional_derivative: false,
-                can_be_instantiated_only_once_per_process: false,
-                can_not_use_memory_management_functions: true,
-            },
+            capabilities: CoSimulationCapabilities::STANDARD,
             variables,
         }
     }

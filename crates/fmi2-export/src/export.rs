@@ -1,4 +1,4 @@
-//! [`export_fmi2!`]: the 34 `fmi2*` symbols of the FMI 2.0
+//! [`export_fmi2!`](crate::export_fmi2): the 34 `fmi2*` symbols of the FMI 2.0
 //! common and Co-Simulation API for one model type.
 
 /// Defines every `#[no_mangle] extern "C" fn fmi2*` of FMI 2.0 Co-Simulation

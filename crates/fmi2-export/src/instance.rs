@@ -92,14 +92,14 @@ impl<M: Fmi2Model> Instance<M> {
         stop_time: Option<f64>,
     ) -> Result<fmi2Status, String> {
         if let Some(tol) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
-            return Err(format!("tolerance = {tol} must be positive and finite"));
+            return Err(format!("tolerance must be positive and finite, got {tol}"));
         }
         if !start_time.is_finite() {
-            return Err(format!("startTime = {start_time} must be finite"));
+            return Err(format!("startTime must be finite, got {start_time}"));
         }
         if let Some(stop) = stop_time.filter(|s| !(s.is_finite() && *s >= start_time)) {
             return Err(format!(
-                "stopTime = {stop} must be finite and >= startTime = {start_time}"
+                "stopTime must be finite and >= startTime = {start_time}, got {stop}"
             ));
         }
         self.model
@@ -284,7 +284,7 @@ impl<M: Fmi2Model> Instance<M> {
             }
             if !value.is_finite() {
                 return Err(format!(
-                    "derivative of {} = {value} must be finite",
+                    "derivative of {} must be finite, got {value}",
                     variable.name
                 ));
             }

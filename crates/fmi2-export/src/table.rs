@@ -1,5 +1,5 @@
 //! The one variable table of an FMU: each variable written once, as a row
-//! of [`variable_table!`], with its metadata and where its value lives.
+//! of [`variable_table!`](crate::variable_table), with its metadata and where its value lives.
 //!
 //! From the rows the macro makes, in one expansion and so in one order:
 //!
@@ -108,58 +108,25 @@ macro_rules! variable_table {
 
 #[doc(hidden)]
 #[macro_export]
+#[rustfmt::skip]
 macro_rules! __table_variable {
+    (@parameter $vr:literal, $name:literal, $desc:literal, $kind:expr, $var:ident, $start:expr) => {
+        $crate::variable::Variable::parameter($vr, $name, $desc, $kind, $crate::variable::Variability::$var, $start)
+    };
     ($vr:literal, real_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
-        $crate::variable::Variable::parameter(
-            $vr,
-            $name,
-            $desc,
-            $kind,
-            $crate::variable::Variability::$var,
-            $crate::variable::Start::Real($start),
-        )
+        $crate::__table_variable!(@parameter $vr, $name, $desc, $kind, $var, $crate::variable::Start::Real($start))
     };
     ($vr:literal, integer_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
-        $crate::variable::Variable::parameter(
-            $vr,
-            $name,
-            $desc,
-            $kind,
-            $crate::variable::Variability::$var,
-            $crate::variable::Start::Integer($start),
-        )
+        $crate::__table_variable!(@parameter $vr, $name, $desc, $kind, $var, $crate::variable::Start::Integer($start))
     };
     ($vr:literal, integer_parameter_via($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $to:path, $from:path, $($path:tt)+)) => {
-        $crate::variable::Variable::parameter(
-            $vr,
-            $name,
-            $desc,
-            $kind,
-            $crate::variable::Variability::$var,
-            $crate::variable::Start::Integer($start),
-        )
+        $crate::__table_variable!(@parameter $vr, $name, $desc, $kind, $var, $crate::variable::Start::Integer($start))
     };
     ($vr:literal, enumeration_parameter_via($name:literal, $desc:literal, $var:ident, $type_name:literal, $start:expr, $to:path, $from:path, $($path:tt)+)) => {
-        $crate::variable::Variable::parameter(
-            $vr,
-            $name,
-            $desc,
-            $crate::variable::Kind::Enumeration {
-                type_name: $type_name,
-            },
-            $crate::variable::Variability::$var,
-            $crate::variable::Start::Enumeration($start),
-        )
+        $crate::__table_variable!(@parameter $vr, $name, $desc, $crate::variable::Kind::Enumeration { type_name: $type_name }, $var, $crate::variable::Start::Enumeration($start))
     };
     ($vr:literal, boolean_parameter($name:literal, $desc:literal, $var:ident, $start:expr, $($path:tt)+)) => {
-        $crate::variable::Variable::parameter(
-            $vr,
-            $name,
-            $desc,
-            $crate::variable::Kind::Boolean,
-            $crate::variable::Variability::$var,
-            $crate::variable::Start::Boolean($start),
-        )
+        $crate::__table_variable!(@parameter $vr, $name, $desc, $crate::variable::Kind::Boolean, $var, $crate::variable::Start::Boolean($start))
     };
     ($vr:literal, input($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
         $crate::variable::Variable::real_input($vr, $name, $desc, $kind)
@@ -177,12 +144,22 @@ macro_rules! __table_variable {
 
 #[doc(hidden)]
 #[macro_export]
+#[rustfmt::skip]
 macro_rules! __table_place {
-    ($model:ty, real_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
-        $crate::table::Place::Real {
+    (@parameter $model:ty, $Variant:ident, $T:ty, $($path:tt)+) => {
+        $crate::table::Place::$Variant {
             get: |m: &$model| Ok(m.parameters().$($path)+),
-            set: Some(|m: &mut $model, v: f64| m.change_parameters(|p| p.$($path)+ = v)),
+            set: Some(|m: &mut $model, v: $T| m.change_parameters(|p| p.$($path)+ = v)),
         }
+    };
+    (@output $model:ty, $Variant:ident, $($path:tt)+) => {
+        $crate::table::Place::$Variant { get: |m: &$model| Ok(m.outputs()?.$($path)+), set: None }
+    };
+    ($model:ty, real_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
+        $crate::__table_place!(@parameter $model, Real, f64, $($path)+)
+    };
+    ($model:ty, boolean_parameter($name:literal, $desc:literal, $var:ident, $start:expr, $($path:tt)+)) => {
+        $crate::__table_place!(@parameter $model, Boolean, bool, $($path)+)
     };
     ($model:ty, integer_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
         $crate::table::Place::Integer {
@@ -202,12 +179,6 @@ macro_rules! __table_place {
     ($model:ty, enumeration_parameter_via($name:literal, $desc:literal, $var:ident, $type_name:literal, $start:expr, $to:path, $from:path, $($path:tt)+)) => {
         $crate::__table_place!($model, integer_parameter_via($name, $desc, $var, (), $start, $to, $from, $($path)+))
     };
-    ($model:ty, boolean_parameter($name:literal, $desc:literal, $var:ident, $start:expr, $($path:tt)+)) => {
-        $crate::table::Place::Boolean {
-            get: |m: &$model| Ok(m.parameters().$($path)+),
-            set: Some(|m: &mut $model, v: bool| m.change_parameters(|p| p.$($path)+ = v)),
-        }
-    };
     ($model:ty, input($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
         $crate::table::Place::Input {
             get: |m: &$model| m.input(|i| &i.$($path)+),
@@ -216,21 +187,12 @@ macro_rules! __table_place {
         }
     };
     ($model:ty, output($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
-        $crate::table::Place::Real {
-            get: |m: &$model| Ok(m.outputs()?.$($path)+),
-            set: None,
-        }
+        $crate::__table_place!(@output $model, Real, $($path)+)
     };
     ($model:ty, boolean_output($name:literal, $desc:literal, $($path:tt)+)) => {
-        $crate::table::Place::Boolean {
-            get: |m: &$model| Ok(m.outputs()?.$($path)+),
-            set: None,
-        }
+        $crate::__table_place!(@output $model, Boolean, $($path)+)
     };
     ($model:ty, calculated($name:literal, $desc:literal, $kind:expr, $get:expr)) => {
-        $crate::table::Place::Real {
-            get: $get,
-            set: None,
-        }
+        $crate::table::Place::Real { get: $get, set: None }
     };
 }

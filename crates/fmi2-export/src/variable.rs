@@ -158,83 +158,34 @@ pub struct Variable {
     pub start: Option<Start>,
 }
 
+#[rustfmt::skip]
 impl Variable {
     /// A parameter (`initial="exact"`) of the given variability and start.
-    pub const fn parameter(
-        vr: ValueReference,
-        name: &'static str,
-        description: &'static str,
-        kind: Kind,
-        variability: Variability,
-        start: Start,
-    ) -> Variable {
-        Variable {
-            vr,
-            name,
-            description,
-            kind,
-            causality: Causality::Parameter,
-            variability,
-            initial: Some(Initial::Exact),
-            start: Some(start),
-        }
+    pub const fn parameter(vr: ValueReference, name: &'static str, description: &'static str, kind: Kind, variability: Variability, start: Start) -> Variable {
+        let row = Variable::row(vr, name, description, kind, Causality::Parameter, variability);
+        Variable { initial: Some(Initial::Exact), start: Some(start), ..row }
     }
 
     /// A continuous Real input starting at 0.
-    pub const fn real_input(
-        vr: ValueReference,
-        name: &'static str,
-        description: &'static str,
-        kind: Kind,
-    ) -> Variable {
-        Variable {
-            vr,
-            name,
-            description,
-            kind,
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            initial: None,
-            start: Some(Start::Real(0.0)),
-        }
+    pub const fn real_input(vr: ValueReference, name: &'static str, description: &'static str, kind: Kind) -> Variable {
+        let row = Variable::row(vr, name, description, kind, Causality::Input, Variability::Continuous);
+        Variable { start: Some(Start::Real(0.0)), ..row }
     }
 
     /// A continuous output (`initial` omitted, so calculated; no start).
-    pub const fn output(
-        vr: ValueReference,
-        name: &'static str,
-        description: &'static str,
-        kind: Kind,
-    ) -> Variable {
-        Variable {
-            vr,
-            name,
-            description,
-            kind,
-            causality: Causality::Output,
-            variability: Variability::Continuous,
-            initial: None,
-            start: None,
-        }
+    pub const fn output(vr: ValueReference, name: &'static str, description: &'static str, kind: Kind) -> Variable {
+        Variable::row(vr, name, description, kind, Causality::Output, Variability::Continuous)
     }
 
     /// A fixed calculated parameter (`initial="calculated"`, no start).
-    pub const fn calculated(
-        vr: ValueReference,
-        name: &'static str,
-        description: &'static str,
-        kind: Kind,
-    ) -> Variable {
-        Variable {
-            vr,
-            name,
-            description,
-            kind,
-            causality: Causality::CalculatedParameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Calculated),
-            start: None,
-        }
+    pub const fn calculated(vr: ValueReference, name: &'static str, description: &'static str, kind: Kind) -> Variable {
+        let row = Variable::row(vr, name, description, kind, Causality::CalculatedParameter, Variability::Fixed);
+        Variable { initial: Some(Initial::Calculated), ..row }
+    }
+
+    /// A row without `initial` and `start`.
+    const fn row(vr: ValueReference, name: &'static str, description: &'static str, kind: Kind, causality: Causality, variability: Variability) -> Variable {
+        Variable { vr, name, description, kind, causality, variability, initial: None, start: None }
     }
 }
 
@@ -286,6 +237,33 @@ pub struct UnitDefinition {
     pub name: &'static str,
     pub base: BaseUnit,
     pub display_units: &'static [DisplayUnit],
+}
+
+impl UnitDefinition {
+    /// The unit `name` with its base-unit exponents and display units.
+    pub const fn new(
+        name: &'static str,
+        base: BaseUnit,
+        display_units: &'static [DisplayUnit],
+    ) -> UnitDefinition {
+        UnitDefinition {
+            name,
+            base,
+            display_units,
+        }
+    }
+}
+
+impl DisplayUnit {
+    /// A display unit `name` in degrees of a unit in radians (`deg`,
+    /// `deg/s`, ...).
+    pub const fn degrees(name: &'static str) -> DisplayUnit {
+        DisplayUnit {
+            name,
+            factor: 180.0 / std::f64::consts::PI,
+            offset: 0.0,
+        }
+    }
 }
 
 /// An `Item` of an enumeration type; items are numbered 1..=n in order.

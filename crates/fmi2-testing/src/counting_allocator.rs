@@ -1,37 +1,47 @@
 //! A global allocator that counts allocations, for the tests that prove a
 //! hot path allocates nothing.
 //!
-//! A test binary opts in with [`install_counting_allocator!`] at its root;
-//! keep only such tests in that binary, because the counter sees the whole
-//! process (the test harness's own threads included).
+//! A test binary opts in with [`install_counting_allocator!`](crate::install_counting_allocator) at its root.
+//! Each thread has its own count, so the test harness's other threads (its
+//! output capture, other tests) cannot disturb a measurement.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
-/// The system allocator, counting every allocation and reallocation.
+/// The system allocator, counting every allocation and reallocation of
+/// each thread.
 pub struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // Const-initialized and without a destructor: touching it from inside
+    // the allocator never allocates.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    ALLOCATIONS.with(|n| n.set(n.get() + 1));
+}
 
 // SAFETY: every call is forwarded unchanged to the system allocator.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
 
-/// Allocations (and reallocations) so far in this process; meaningful only
-/// where [`install_counting_allocator!`] installed [`Counting`].
+/// Allocations (and reallocations) so far by the calling thread;
+/// meaningful only where [`install_counting_allocator!`](crate::install_counting_allocator) installed
+/// [`Counting`].
 pub fn allocations() -> usize {
-    ALLOCATIONS.load(Ordering::SeqCst)
+    ALLOCATIONS.with(Cell::get)
 }
 
 /// Makes [`Counting`] the global allocator of the test binary it is invoked

@@ -6,7 +6,6 @@
 //! the layer under test, hence the lint allowance below.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
-
 use crate::log_capture::{LogCapture, LogRecord};
 use fmi2_export::entry as e;
 use fmi2_export::guid::guid;

@@ -1,7 +1,6 @@
 //! The hot path allocates nothing: after initialization, `fmi2SetReal`,
-//! `fmi2DoStep` and `fmi2GetReal` make no heap allocation (FMU.md §3).
-//! A counting global allocator sees every allocation of this test binary;
-//! the binary holds this one test, so no other test allocates meanwhile.
+//! `fmi2DoStep` and `fmi2GetReal` make no heap allocation (docs/FMU.md §3).
+//! A counting global allocator counts the allocations of the calling thread.
 
 use std::ffi::CString;
 

@@ -1,4 +1,4 @@
-//! The whole parameter set of a deck-motion run, its defaults (DECK.md §2:
+//! The whole parameter set of a deck-motion run, its defaults (docs/DECK.md §2:
 //! sea state 6 on an F124-like frigate), its validation and the
 //! [`DeckMotion`] it builds.
 //!
@@ -86,7 +86,7 @@ impl Default for DeckConfig {
                 beam: 17.4,
                 draft: 5.0,
                 metacentric_height: 1.2,
-                // DECK.md gives no block coefficient: its figures are those of
+                // docs/DECK.md gives no block coefficient: its figures are those of
                 // the Jensen-Mansour-Olsen box of the full beam (Cb = 1). The
                 // F124's own, 5 800 t/(1.025·132·17.4·5.0 m³) = 0.49, narrows
                 // the box, lowers its damping and raises pitch at 15 kn by

@@ -3,9 +3,9 @@
 //! The motion of a landing spot on a frigate-like ship in an irregular
 //! (Bretschneider or JONSWAP, long- or short-crested) or regular sea, as a
 //! pure function of time with exact rates and accelerations, and the FMI 2.0
-//! Co-Simulation FMU `DeckMotion.fmu` around it (DECK.md).
+//! Co-Simulation FMU `DeckMotion.fmu` around it (docs/DECK.md).
 //!
-//! Frames and signs (DECK.md §1): ship body axes x forward, y starboard, z
+//! Frames and signs (docs/DECK.md §1): ship body axes x forward, y starboard, z
 //! down; roll > 0 starboard down, pitch > 0 bow up, heave > 0 down; SI units
 //! and radians. FlexGear's roll is the opposite:
 //! `FlexGear.deck.roll = -DeckMotion.roll`.

@@ -171,7 +171,7 @@ impl Ship {
 mod tests {
     use super::*;
 
-    /// The DECK.md frigate.
+    /// The docs/DECK.md frigate.
     const FRIGATE: Ship = Ship {
         length: 132.0,
         beam: 17.4,

@@ -1,5 +1,5 @@
 //! Statistics of the synthesized sea and of the default ship's motion
-//! against DECK.md §2.
+//! against docs/DECK.md §2.
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -8,14 +8,14 @@ use DeckMotion::motion::{DeckMotion as Motion, SpotMotion};
 use DeckMotion::spectrum::{Spectrum, SpectrumKind};
 use DeckMotion::waves::WaveComponent;
 
-/// DECK.md: `4·√m₀` of the synthesized elevation equals Hs within 3 % over
+/// docs/DECK.md: `4·√m₀` of the synthesized elevation equals Hs within 3 % over
 /// an hour (random-phase sums of fixed amplitudes: the hour's variance
 /// differs from `m₀` by the cross terms of neighbouring components).
 const HS_TOL: f64 = 0.03;
-/// DECK.md: a correct implementation reproduces the frequency-domain
+/// docs/DECK.md: a correct implementation reproduces the frequency-domain
 /// significant amplitudes within about 15 % in a 30-minute run.
 const SIGNIFICANT_TOL: f64 = 0.15;
-/// DECK.md gives its frequency-domain figures to two digits (±2 % at 2.4).
+/// docs/DECK.md gives its frequency-domain figures to two digits (±2 % at 2.4).
 const DECK_MD_DIGITS_TOL: f64 = 0.03;
 
 const HOUR: f64 = 3600.0;
@@ -58,7 +58,7 @@ fn four_root_m0_of_the_synthesized_sea_is_hs() {
     }
 }
 
-/// The four significant amplitudes DECK.md §2 names, of a motion record:
+/// The four significant amplitudes docs/DECK.md §2 names, of a motion record:
 /// roll [deg], pitch [deg], deck heave [m], deck vertical velocity [m/s].
 fn deck_figures(motion: &Motion) -> [f64; 4] {
     let deg = 180.0 / PI;
@@ -70,7 +70,7 @@ fn deck_figures(motion: &Motion) -> [f64; 4] {
     ]
 }
 
-/// DECK.md §2's frequency-domain significant amplitudes for the defaults.
+/// docs/DECK.md §2's frequency-domain significant amplitudes for the defaults.
 const DECK_MD: [f64; 4] = [3.8, 2.6, 3.0, 2.4];
 const NAMES: [&str; 4] = [
     "roll [deg]",
@@ -128,7 +128,7 @@ fn thirty_minutes_of_the_defaults_reproduce_the_frequency_domain_estimate() {
     let expected = frequency_domain_figures();
     for i in 0..4 {
         eprintln!(
-            "{}: 30 min {:.3}, frequency domain {:.3}, DECK.md {}",
+            "{}: 30 min {:.3}, frequency domain {:.3}, docs/DECK.md {}",
             NAMES[i], measured[i], expected[i], DECK_MD[i]
         );
     }
@@ -149,7 +149,7 @@ fn the_frequency_domain_estimate_of_the_defaults_is_deck_md() {
     for i in 0..4 {
         assert!(
             (expected[i] / DECK_MD[i] - 1.0).abs() < DECK_MD_DIGITS_TOL,
-            "{}: frequency domain {} against DECK.md's {}",
+            "{}: frequency domain {} against docs/DECK.md's {}",
             NAMES[i],
             expected[i],
             DECK_MD[i]
@@ -157,7 +157,7 @@ fn the_frequency_domain_estimate_of_the_defaults_is_deck_md() {
     }
 }
 
-/// DECK.md's figures, which are those of the Jensen-Mansour-Olsen box of the
+/// docs/DECK.md's figures, which are those of the Jensen-Mansour-Olsen box of the
 /// full beam (`ship.blockCoefficient` = 1, the default).
 #[test]
 fn thirty_minutes_of_the_defaults_reproduce_deck_md() {
@@ -165,7 +165,7 @@ fn thirty_minutes_of_the_defaults_reproduce_deck_md() {
     for i in 0..4 {
         assert!(
             (measured[i] / DECK_MD[i] - 1.0).abs() < SIGNIFICANT_TOL,
-            "{}: {} against DECK.md's {}",
+            "{}: {} against docs/DECK.md's {}",
             NAMES[i],
             measured[i],
             DECK_MD[i]

@@ -532,19 +532,19 @@ fn setup_experiment_checks_its_arguments() {
             Some(-1e-6),
             0.0,
             None,
-            "fmi2SetupExperiment: tolerance = -0.000001 must be positive and finite",
+            "fmi2SetupExperiment: tolerance must be positive and finite, got -0.000001",
         ),
         (
             None,
             f64::NAN,
             None,
-            "fmi2SetupExperiment: startTime = NaN must be finite",
+            "fmi2SetupExperiment: startTime must be finite, got NaN",
         ),
         (
             None,
             1.0,
             Some(0.5),
-            "fmi2SetupExperiment: stopTime = 0.5 must be finite and >= startTime = 1",
+            "fmi2SetupExperiment: stopTime must be finite and >= startTime = 1, got 0.5",
         ),
     ] {
         let s = Session::new();

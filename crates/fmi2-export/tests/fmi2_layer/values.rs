@@ -157,19 +157,19 @@ fn invalid_values_are_refused_with_the_variable_and_the_rule() {
     let cases: [(Call, &str); 8] = [
         (
             |s| s.set_real(P_TUNABLE, f64::NAN),
-            "fmi2SetReal: p.tunable = NaN must be finite",
+            "fmi2SetReal: p.tunable must be finite, got NaN",
         ),
         (
             |s| s.set_real(IN_REAL, f64::NEG_INFINITY),
-            "fmi2SetReal: in.real = -inf must be finite",
+            "fmi2SetReal: in.real must be finite, got -inf",
         ),
         (
             |s| s.set_real(P_FIXED, 60.0),
-            "fmi2SetReal: p.fixed = 60 is above its maximum 50",
+            "fmi2SetReal: p.fixed must be <= 50, got 60",
         ),
         (
             |s| s.set_real(P_FIXED, -1.0),
-            "fmi2SetReal: p.fixed = -1 is below its minimum 0",
+            "fmi2SetReal: p.fixed must be >= 0, got -1",
         ),
         (
             |s| s.set_real(P_FIXED, 0.0),
@@ -177,15 +177,15 @@ fn invalid_values_are_refused_with_the_variable_and_the_rule() {
         ),
         (
             |s| s.set_integer(P_COUNT, 11),
-            "fmi2SetInteger: p.count = 11 is above its maximum 10",
+            "fmi2SetInteger: p.count must be <= 10, got 11",
         ),
         (
             |s| s.set_integer(P_MODE, 3),
-            "fmi2SetInteger: p.mode = 3 is not an item of enumeration Mode (1..=2)",
+            "fmi2SetInteger: p.mode must be an item of enumeration Mode (1..=2), got 3",
         ),
         (
             |s| s.set_integer(P_MODE, 0),
-            "fmi2SetInteger: p.mode = 0 is not an item of enumeration Mode (1..=2)",
+            "fmi2SetInteger: p.mode must be an item of enumeration Mode (1..=2), got 0",
         ),
     ];
     for (set, message) in cases {
@@ -283,7 +283,7 @@ fn input_derivatives_reach_the_model_and_are_checked() {
         ),
         (
             |s| unsafe { e::set_real_input_derivatives::<Probe>(s.c, &IN_REAL, 1, &1, &f64::NAN) },
-            "fmi2SetRealInputDerivatives: derivative of in.real = NaN must be finite",
+            "fmi2SetRealInputDerivatives: derivative of in.real must be finite, got NaN",
         ),
         (
             |s| {
