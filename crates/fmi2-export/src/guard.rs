@@ -145,7 +145,13 @@ unsafe fn check_instantiation<M: Fmi2Model>(
     fmu_type: i32,
     fmu_guid: fmi2String,
 ) -> Result<(), String> {
-    name?;
+    // FMI 2.0.4 §2.1.5: instanceName is a non-empty string.
+    let name = name?;
+    if name.to_bytes().iter().all(u8::is_ascii_whitespace) {
+        return Err(format!(
+            "instanceName must not be empty or blank, got {name:?}"
+        ));
+    }
     check_sorted(M::info())?;
     match Fmi2Type::try_from(fmu_type) {
         Ok(Fmi2Type::CoSimulation) => {}

@@ -404,10 +404,13 @@ fn instantiate_refuses_wrong_arguments_with_a_reason() {
     let name = cstring("probe");
     let good = cstring(&fmi2_export::guid::guid(<Probe as Fmi2Model>::info()));
     let wrong = cstring("{00000000-0000-0000-0000-000000000000}");
-    let cases: [(*const std::ffi::c_char, i32, *const std::ffi::c_char, &str); 4] = [
+    let (empty, blank) = (cstring(""), cstring(" \t "));
+    let cases: [(*const std::ffi::c_char, i32, *const std::ffi::c_char, &str); 6] = [
         (name.as_ptr(), 1, wrong.as_ptr(), "fmi2Instantiate: fmuGUID \"{00000000-0000-0000-0000-000000000000}\" does not match this binary's GUID"),
         (name.as_ptr(), 0, good.as_ptr(), "fmi2Instantiate: fmuType ModelExchange not supported: this FMU implements Co-Simulation only"),
         (std::ptr::null(), 1, good.as_ptr(), "fmi2Instantiate: instanceName must not be NULL"),
+        (empty.as_ptr(), 1, good.as_ptr(), "fmi2Instantiate: instanceName must not be empty or blank, got \"\""),
+        (blank.as_ptr(), 1, good.as_ptr(), "fmi2Instantiate: instanceName must not be empty or blank, got \" \\t \""),
         (name.as_ptr(), 1, std::ptr::null(), "fmi2Instantiate: fmuGUID must not be NULL"),
     ];
     for (instance_name, fmu_type, guid, expected) in cases {
