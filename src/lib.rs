@@ -14,6 +14,8 @@
 //! - [`solver`]: the exponential integrator that advances it;
 //! - [`simulation`]: both together as one plain value, what the FMU wraps;
 //! - [`design`]: the paper's design calculations (DESIGN.md);
+//! - [`landing`]: the landing model `FlexGearLanding` (LANDING.md): free
+//!   fuselage, PRB chains, deck contact and friction, levelling loop;
 //! - [`fmi2`]: the generic FMI 2.0 Co-Simulation C-API layer;
 //! - [`variables`]: FlexGear's variable table; [`fmu`]: the model behind it.
 //!
@@ -22,6 +24,7 @@
 pub mod design;
 pub mod fmi2;
 pub mod fmu;
+pub mod landing;
 pub mod model;
 pub mod simulation;
 pub mod solver;

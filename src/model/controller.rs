@@ -26,18 +26,22 @@ pub struct Desired {
 }
 
 impl Desired {
+    /// `θ_d = a sin(2π f t)` with its exact derivatives.
+    pub fn sinusoid(amplitude: f64, frequency: f64, t: f64) -> Self {
+        let omega = TAU * frequency;
+        let (sin, cos) = (omega * t).sin_cos();
+        Desired {
+            roll: amplitude * sin,
+            rate: amplitude * omega * cos,
+            acceleration: -amplitude * omega * omega * sin,
+        }
+    }
+
     /// `θ_d(t)` and its derivatives from the configured source.
     pub fn at(reference: &ReferenceParams, inputs: &Inputs, t: f64) -> Self {
         match reference.source {
             ReferenceSource::Sinusoid => {
-                let omega = TAU * reference.frequency;
-                let (sin, cos) = (omega * t).sin_cos();
-                let a = reference.amplitude;
-                Desired {
-                    roll: a * sin,
-                    rate: a * omega * cos,
-                    acceleration: -a * omega * omega * sin,
-                }
+                Desired::sinusoid(reference.amplitude, reference.frequency, t)
             }
             ReferenceSource::Deck => Desired {
                 roll: inputs.deck_roll.at(t),

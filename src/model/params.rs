@@ -214,18 +214,28 @@ pub enum Rule {
     AtLeastOne,
     KnownEnumeration,
     BelowOne,
+    /// One of the listed Integer codes, e.g. `"1 (prb3r) or 2 (uniform)"`.
+    OneOf(&'static str),
+    /// Not above the named parameter's value, e.g. `"friction.static"`.
+    AtMost(&'static str),
+    /// Positive unless the named switch-off condition holds, e.g.
+    /// `"friction.static = friction.coulomb = 0"`.
+    PositiveUnless(&'static str),
 }
 
 impl fmt::Display for Rule {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Rule::Finite => "must be finite",
-            Rule::Positive => "must be > 0",
-            Rule::NonNegative => "must be >= 0",
-            Rule::AtLeastOne => "must be >= 1",
-            Rule::KnownEnumeration => "must be 1 (sinusoid) or 2 (deck)",
-            Rule::BelowOne => "must be < 1",
-        })
+        match self {
+            Rule::Finite => f.write_str("must be finite"),
+            Rule::Positive => f.write_str("must be > 0"),
+            Rule::NonNegative => f.write_str("must be >= 0"),
+            Rule::AtLeastOne => f.write_str("must be >= 1"),
+            Rule::KnownEnumeration => f.write_str("must be 1 (sinusoid) or 2 (deck)"),
+            Rule::BelowOne => f.write_str("must be < 1"),
+            Rule::OneOf(codes) => write!(f, "must be {codes}"),
+            Rule::AtMost(other) => write!(f, "must be <= {other}"),
+            Rule::PositiveUnless(off) => write!(f, "must be > 0 unless {off}"),
+        }
     }
 }
 
@@ -245,7 +255,11 @@ impl fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
-fn check(name: &'static str, value: f64, rule: Rule) -> Result<(), ParamError> {
+/// `Ok` when `value` is finite and obeys `rule`; otherwise the error names
+/// `name`, the rule (`Finite` for a non-finite value) and the value. The
+/// relational rules (`OneOf`, `AtMost`, `PositiveUnless`) need a second value
+/// and are decided by the caller; here they only require finiteness.
+pub(crate) fn check(name: &'static str, value: f64, rule: Rule) -> Result<(), ParamError> {
     let ok = value.is_finite()
         && match rule {
             Rule::Finite => true,
@@ -253,7 +267,9 @@ fn check(name: &'static str, value: f64, rule: Rule) -> Result<(), ParamError> {
             Rule::NonNegative => value >= 0.0,
             Rule::AtLeastOne => value >= 1.0,
             Rule::BelowOne => value < 1.0,
-            Rule::KnownEnumeration => true,
+            Rule::KnownEnumeration | Rule::OneOf(_) | Rule::AtMost(_) | Rule::PositiveUnless(_) => {
+                true
+            }
         };
     if ok {
         Ok(())
@@ -264,6 +280,34 @@ fn check(name: &'static str, value: f64, rule: Rule) -> Result<(), ParamError> {
             Rule::Finite
         };
         Err(ParamError { name, rule, value })
+    }
+}
+
+impl FuselageParams {
+    /// Mass, radius and inertia finite and positive.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check("fuselage.mass", self.mass, Rule::Positive)?;
+        check("fuselage.radius", self.radius, Rule::Positive)?;
+        check("fuselage.inertia", self.inertia, Rule::Positive)
+    }
+}
+
+impl LegParams {
+    /// Sizes and material positive, at least one link, damping ratio
+    /// non-negative, angles finite.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        use Rule::*;
+        check("leg.length", self.length, Positive)?;
+        check("leg.thickness", self.thickness, Positive)?;
+        check("leg.width", self.width, Positive)?;
+        check("leg.links", f64::from(self.links), AtLeastOne)?;
+        check("leg.youngsModulus", self.youngs_modulus, Positive)?;
+        check("leg.density", self.density, Positive)?;
+        check("leg.yieldStrength", self.yield_strength, Positive)?;
+        check("leg.safetyFactor", self.safety_factor, Positive)?;
+        check("leg.dampingRatio", self.damping_ratio, NonNegative)?;
+        check("leg.attachAngle", self.attach_angle, Finite)?;
+        check("leg.splayAngle", self.splay_angle, Finite)
     }
 }
 
@@ -316,22 +360,8 @@ impl Params {
     /// returned.
     pub fn validate(&self) -> Result<(), ParamError> {
         use Rule::*;
-        let f = &self.fuselage;
-        check("fuselage.mass", f.mass, Positive)?;
-        check("fuselage.radius", f.radius, Positive)?;
-        check("fuselage.inertia", f.inertia, Positive)?;
-        let l = &self.leg;
-        check("leg.length", l.length, Positive)?;
-        check("leg.thickness", l.thickness, Positive)?;
-        check("leg.width", l.width, Positive)?;
-        check("leg.links", f64::from(l.links), AtLeastOne)?;
-        check("leg.youngsModulus", l.youngs_modulus, Positive)?;
-        check("leg.density", l.density, Positive)?;
-        check("leg.yieldStrength", l.yield_strength, Positive)?;
-        check("leg.safetyFactor", l.safety_factor, Positive)?;
-        check("leg.dampingRatio", l.damping_ratio, NonNegative)?;
-        check("leg.attachAngle", l.attach_angle, Finite)?;
-        check("leg.splayAngle", l.splay_angle, Finite)?;
+        self.fuselage.validate()?;
+        self.leg.validate()?;
         check("environment.gravity", self.gravity, Finite)?;
         let i = &self.init;
         check("init.roll", i.roll, Finite)?;

@@ -1,0 +1,267 @@
+//! The outputs of LANDING.md §6 at one instant, each field named by its FMI
+//! variable.
+//!
+//! ```text
+//! legR.rootMoment    M_root = m_1 - (m_2 - m_1) s_1/(s_2 - s_1)   (Chain::root_moment)
+//! legR.maxStress     max(|M_root|, |m_j|) / (n w t²/6),   m_j = k_j α_j + c_j α̇_j
+//! legR.tipDeflection (A(θ)ᵀ (c_R - C) - p_R - l e_R)·(Ĩ e_R)
+//! fuselage.rollRelativeToDeck  θ - φ
+//! fuselage.deckClearance       (C - D)·n̂ - r
+//! stability.margin   s_G = (G_x - D_x)/cos φ against the contact points'
+//!                    s_i = (P_i - D)·τ̂: min(s_G - min s_i, max s_i - s_G)
+//! gear.force         -Σ_{b ∈ legs} (m_b a_b - F_b,ext)
+//! gear.torque        -Σ_{b ∈ legs} [(r_b - C) × (m_b a_b - F_b,ext) + I_b ω̇_b]
+//! energy.kinetic     Σ_b ½ m_b |v_b|² + ½ I_b ω_b²
+//! energy.potential   Σ_b m_b g y_b + Σ_ij ½ k_j α_ij² + Σ_i ½ k_c δ_i²
+//! momentum           Σ_b m_b v_b
+//! angularMomentum    Σ_b (r_b × m_b v_b + I_b ω_b)     (about the origin)
+//! ```
+//!
+//! The gear force and torque are Newton-Euler for the legs (segments and
+//! feet), whose external loads are gravity and the deck: what is left is
+//! what the fuselage (through the roots and the belt) exerts on them, and
+//! the reverse is what they exert on it. The belt's moment `M_i` and its
+//! reaction `-M_i` are both inside that interaction, so they do not appear.
+
+use super::kinematics::{cross, ROLL, X, Y};
+use super::plant::{LandingError, LandingPlant};
+use nalgebra::{Rotation2, Vector2};
+
+/// `footR.*` / `footL.*`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FootOutputs {
+    /// `footR.normalForce` `F_n` \[N\].
+    pub normal_force: f64,
+    /// `footR.frictionForce` `F_t` \[N\] (along `τ̂`).
+    pub friction_force: f64,
+    /// `footR.penetration` `δ` \[m\].
+    pub penetration: f64,
+    /// `footR.slipVelocity` `v_t` \[m/s\].
+    pub slip_velocity: f64,
+    /// `footR.inContact`.
+    pub in_contact: bool,
+    /// `footR.position.x` \[m\]: the foot centre.
+    pub position_x: f64,
+    /// `footR.position.y` \[m\].
+    pub position_y: f64,
+    /// `(P - D)·τ̂` \[m\]: the contact point in deck-fixed coordinates
+    /// (for `landing.maxSlide` and `.maxSpread`).
+    pub deck_coordinate: f64,
+}
+
+/// `legR.*` / `legL.*`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LegOutputs {
+    /// `legR.rootMoment` \[N·m\].
+    pub root_moment: f64,
+    /// `legR.maxStress` \[Pa\].
+    pub max_stress: f64,
+    /// `legR.stressRatio` \[-\]: `maxStress / (σ_y/S.F.)`.
+    pub stress_ratio: f64,
+    /// `legR.tipDeflection` \[m\].
+    pub tip_deflection: f64,
+}
+
+/// Every output at one instant (the landing metrics, held over the run,
+/// are in [`crate::landing::metrics::LandingMetrics`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LandingOutputs {
+    /// \[s\].
+    pub time: f64,
+    /// `fuselage.x` \[m\].
+    pub x: f64,
+    /// `fuselage.y` \[m\].
+    pub y: f64,
+    /// `fuselage.roll` `θ` \[rad\].
+    pub roll: f64,
+    /// `fuselage.xRate` \[m/s\].
+    pub x_rate: f64,
+    /// `fuselage.yRate` \[m/s\].
+    pub y_rate: f64,
+    /// `fuselage.rollRate` \[rad/s\].
+    pub roll_rate: f64,
+    /// Right, left: `footR.*`, `footL.*`.
+    pub feet: [FootOutputs; 2],
+    /// Right, left: `legR.*`, `legL.*`.
+    pub legs: [LegOutputs; 2],
+    /// `fuselage.rollRelativeToDeck` `θ - φ` \[rad\].
+    pub roll_relative_to_deck: f64,
+    /// `fuselage.deckClearance` \[m\].
+    pub deck_clearance: f64,
+    /// `stability.margin` \[m\].
+    pub stability_margin: f64,
+    /// `gear.force.x` \[N\].
+    pub gear_force_x: f64,
+    /// `gear.force.y` \[N\].
+    pub gear_force_y: f64,
+    /// `gear.torque` \[N·m\] (about `C`).
+    pub gear_torque: f64,
+    /// `actuator.tipMoment` `M_R` \[N·m\].
+    pub actuator_tip_moment: f64,
+    /// `control.torque` `u` \[N·m\].
+    pub control_torque: f64,
+    /// `control.error` `θ - θ_d` \[rad\].
+    pub control_error: f64,
+    /// `θ_d` \[rad\].
+    pub reference_roll: f64,
+    /// `energy.kinetic` \[J\].
+    pub energy_kinetic: f64,
+    /// `energy.potential` \[J\].
+    pub energy_potential: f64,
+    /// `energy.total` \[J\].
+    pub energy_total: f64,
+    /// `energy.dissipated` \[J\] (integrated with the state).
+    pub energy_dissipated: f64,
+    /// `power.input` \[W\].
+    pub power_input: f64,
+    /// `energy.input` \[J\] (integrated with the state).
+    pub energy_input: f64,
+    /// The rate of `energy.dissipated` \[W\].
+    pub power_dissipated: f64,
+    /// `momentum.x` \[kg·m/s\].
+    pub momentum_x: f64,
+    /// `momentum.y` \[kg·m/s\].
+    pub momentum_y: f64,
+    /// `angularMomentum` \[kg·m²/s\] (about the origin).
+    pub angular_momentum: f64,
+}
+
+impl LandingPlant {
+    /// `legR.*`/`legL.*` of leg `leg` at state `y` (after
+    /// [`LandingPlant::evaluate`] or `update_kinematics` at `y`).
+    pub fn leg_outputs(&self, leg: usize, y: &[f64]) -> LegOutputs {
+        let layout = self.layout;
+        let kinematics = self.kinematics();
+        let moment = |j: usize| {
+            let k = kinematics.coordinate(leg, j);
+            self.chain.stiffness[j] * y[k] + self.chain.damping[j] * y[layout.coordinates + k]
+        };
+        let joints = self.chain.joints();
+        let root_moment = self
+            .chain
+            .root_moment(moment(0), (joints > 1).then(|| moment(1)));
+        let largest = (0..joints)
+            .map(|j| moment(j).abs())
+            .fold(root_moment.abs(), f64::max);
+        let max_stress = largest / self.section.section_modulus;
+        let terms = &self.legs[leg];
+        let tip = Rotation2::new(y[ROLL]).inverse() * kinematics.foot(leg).centre.position;
+        LegOutputs {
+            root_moment,
+            max_stress,
+            stress_ratio: max_stress / self.section.allowable_stress,
+            tip_deflection: (tip - terms.root - self.section.length * terms.axis)
+                .dot(&terms.normal),
+        }
+    }
+
+    /// `fuselage.deckClearance` at state `y` for the deck of the last
+    /// evaluation.
+    pub fn deck_clearance(&self, y: &[f64]) -> f64 {
+        self.evaluation().deck.height(&Vector2::new(y[X], y[Y])) - self.params.fuselage.radius
+    }
+
+    /// Every output at `(t, y)`.
+    pub fn outputs(&mut self, t: f64, y: &[f64]) -> Result<LandingOutputs, LandingError> {
+        self.evaluate(t, y)?;
+        let layout = self.layout;
+        let e = *self.evaluation();
+        let g = self.params.gravity;
+        let centre = Vector2::new(y[X], y[Y]);
+        let feet = [0, 1].map(|leg| {
+            let contact = &e.feet[leg];
+            let position = centre + self.kinematics().foot(leg).centre.position;
+            FootOutputs {
+                normal_force: contact.normal_force,
+                friction_force: contact.friction_force,
+                penetration: contact.penetration,
+                slip_velocity: contact.slip_velocity,
+                in_contact: contact.in_contact(),
+                position_x: position.x,
+                position_y: position.y,
+                deck_coordinate: e.deck.along(&contact.point),
+            }
+        });
+        let legs = [0, 1].map(|leg| self.leg_outputs(leg, y));
+
+        let (mut kinetic, mut gravity_potential) = (0.0, 0.0);
+        let (mut momentum, mut angular_momentum) = (Vector2::zeros(), 0.0);
+        let mut first_moment = Vector2::zeros();
+        for body in &self.kinematics().bodies {
+            let (m, v) = (body.mass, body.centre.velocity);
+            let r = centre + body.centre.position;
+            kinetic += 0.5 * m * v.norm_squared() + 0.5 * body.inertia * body.rate * body.rate;
+            gravity_potential += m * g * r.y;
+            momentum += m * v;
+            angular_momentum += m * cross(&r, &v) + body.inertia * body.rate;
+            first_moment += m * body.centre.position;
+        }
+        let springs: f64 = (0..2)
+            .flat_map(|leg| (0..self.chain.joints()).map(move |j| (leg, j)))
+            .map(|(leg, j)| {
+                0.5 * self.chain.stiffness[j] * y[self.kinematics().coordinate(leg, j)].powi(2)
+            })
+            .sum();
+        let contact_potential: f64 = e
+            .feet
+            .iter()
+            .map(|f| 0.5 * self.params.contact.stiffness * f.penetration.powi(2))
+            .sum();
+        let potential = gravity_potential + springs + contact_potential;
+
+        let mass_centre = centre + first_moment / self.total_mass;
+        let along = (mass_centre.x - e.deck.origin.x) / e.deck.roll.cos();
+        let (low, high) = {
+            let [a, b] = [feet[0].deck_coordinate, feet[1].deck_coordinate];
+            (a.min(b), a.max(b))
+        };
+
+        self.accelerate_bodies(y);
+        let kinematics = self.kinematics();
+        let (mut gear_force, mut gear_torque) = (Vector2::zeros(), 0.0);
+        for leg in 0..2 {
+            for b in kinematics.body(leg, 0)..=kinematics.body(leg, self.chain.joints()) {
+                let body = &kinematics.bodies[b];
+                let mut external = -body.mass * g * Vector2::y();
+                if b == kinematics.body(leg, self.chain.joints()) {
+                    external += e.feet[leg].force;
+                }
+                let imbalance = body.mass * body.centre.acceleration - external;
+                gear_force -= imbalance;
+                gear_torque -= cross(&body.centre.position, &imbalance)
+                    + body.inertia * body.angular_acceleration;
+            }
+        }
+        Ok(LandingOutputs {
+            time: t,
+            x: y[X],
+            y: y[Y],
+            roll: y[ROLL],
+            x_rate: y[layout.coordinates + X],
+            y_rate: y[layout.coordinates + Y],
+            roll_rate: y[layout.coordinates + ROLL],
+            feet,
+            legs,
+            roll_relative_to_deck: y[ROLL] - e.deck.roll,
+            deck_clearance: self.deck_clearance(y),
+            stability_margin: (along - low).min(high - along),
+            gear_force_x: gear_force.x,
+            gear_force_y: gear_force.y,
+            gear_torque,
+            actuator_tip_moment: e.tip_moment,
+            control_torque: e.levelling.torque,
+            control_error: e.levelling.error,
+            reference_roll: e.levelling.desired.roll,
+            energy_kinetic: kinetic,
+            energy_potential: potential,
+            energy_total: kinetic + potential,
+            energy_dissipated: y[layout.dissipated()],
+            power_input: e.input_power,
+            energy_input: y[layout.input()],
+            power_dissipated: e.dissipation,
+            momentum_x: momentum.x,
+            momentum_y: momentum.y,
+            angular_momentum,
+        })
+    }
+}

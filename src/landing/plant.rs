@@ -1,0 +1,359 @@
+//! The landing plant: the right-hand side `y' = f(t, y)` of LANDING.md §1-§4
+//! for the stiff integrator ([`StiffSystem`]).
+//!
+//! State `y = [q, q̇, z_R, z_L, E_diss, E_in]` with
+//! `q = [x, y, θ, α_R1..α_RN, α_L1..α_LN]` (`n = 3 + 2N`): the
+//! `2(3 + 2N) + 2` states of LANDING.md §1 and two energy integrals,
+//!
+//! ```text
+//! Ė_diss = Σ_ij c_j α̇_ij² + Σ_i [(F_n,i - k_c δ_i) δ̇_i - F_t,i v_t,i]
+//! Ė_in   = T A(θ)ŷ·Ċ + F_lat ẋ + τ_v θ̇ + Σ_i M_i Σ_j α̇_ij + Σ_i F_i·v_D(P_i)
+//! ```
+//!
+//! so that `E(t) - E(0) = E_in - E_diss` (LANDING.md §6) is checked against
+//! the integrated values. The applied wrenches, per body:
+//!
+//! ```text
+//! every body b:   -m_b g ŷ - m_b J̇_b q̇            (gravity, d'Alembert)
+//! fuselage:       T A(θ) ŷ + F_lat x̂ at C,  couple τ_v - M_R - M_L
+//! last segment i: couple M_i = -u/2                  (belt)
+//! foot i:         F_n,i n̂ + F_t,i τ̂                  (contact, friction)
+//! joints:         Q_α_ij -= k_j α_ij + c_j α̇_ij       (springs, dampers)
+//! ```
+//!
+//! with `T = vehicle.thrustRatio · W + vehicle.thrust`. Inputs and the engage
+//! time are set on the plant before each advance; everything the
+//! right-hand side touches is allocated in [`LandingPlant::new`], so
+//! [`StiffSystem::rhs`] allocates nothing.
+
+use super::chain::Chain;
+use super::contact::{Deck, FootContact};
+use super::control::{gear_inertia, Controller, Levelling};
+use super::dynamics::{Dynamics, NotPositiveDefinite};
+use super::inputs::LandingInputs;
+use super::kinematics::{Kinematics, Mount, FUSELAGE_COORDINATES, ROLL, X, Y};
+use super::params::LandingParams;
+use crate::model::leg::{rotate_quarter, LegTerms, Section, Side};
+use crate::model::params::ParamError;
+use crate::solver::stiff::StiffSystem;
+use nalgebra::Vector2;
+use std::fmt;
+
+/// Why the plant could not be built or evaluated.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LandingError {
+    /// A parameter broke a rule.
+    Parameter(ParamError),
+    /// `M(q)` lost positive definiteness at time `t` (a pose far outside
+    /// the model, e.g. a leg folded through itself after a crash).
+    MassNotPositiveDefinite { time: f64 },
+}
+
+impl fmt::Display for LandingError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LandingError::Parameter(e) => e.fmt(f),
+            LandingError::MassNotPositiveDefinite { time } => {
+                write!(f, "mass matrix not positive definite at t = {time} s")
+            }
+        }
+    }
+}
+
+impl std::error::Error for LandingError {}
+
+impl From<ParamError> for LandingError {
+    fn from(e: ParamError) -> Self {
+        LandingError::Parameter(e)
+    }
+}
+
+/// Where each part of the state sits in `y`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Layout {
+    /// `n = 3 + 2N`.
+    pub coordinates: usize,
+}
+
+impl Layout {
+    /// `q`.
+    pub fn q(&self) -> std::ops::Range<usize> {
+        0..self.coordinates
+    }
+    /// `q̇`.
+    pub fn qd(&self) -> std::ops::Range<usize> {
+        self.coordinates..2 * self.coordinates
+    }
+    /// `z_i` of foot `leg`.
+    pub fn bristle(&self, leg: usize) -> usize {
+        2 * self.coordinates + leg
+    }
+    /// `E_diss` \[J\].
+    pub fn dissipated(&self) -> usize {
+        2 * self.coordinates + 2
+    }
+    /// `E_in` \[J\].
+    pub fn input(&self) -> usize {
+        2 * self.coordinates + 3
+    }
+    /// `2n + 4`.
+    pub fn dimension(&self) -> usize {
+        2 * self.coordinates + 4
+    }
+}
+
+/// What one evaluation of the right-hand side found, besides `q̈`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Evaluation {
+    pub time: f64,
+    pub deck: Deck,
+    /// Right, left.
+    pub feet: [FootContact; 2],
+    pub levelling: Levelling,
+    /// `M_R = M_L = -u/2` \[N·m\].
+    pub tip_moment: f64,
+    /// `T` \[N\].
+    pub thrust: f64,
+    /// `Ė_diss` \[W\].
+    pub dissipation: f64,
+    /// `Ė_in` \[W\].
+    pub input_power: f64,
+}
+
+/// The plant: constants, the inputs and engage time in force, and scratch.
+#[derive(Clone, Debug)]
+pub struct LandingPlant {
+    pub params: LandingParams,
+    pub section: Section,
+    pub chain: Chain,
+    /// Right, left (`model::leg` geometry: `p_i`, `e_i`, `I0_i`).
+    pub legs: [LegTerms; 2],
+    pub controller: Controller,
+    /// Total mass \[kg\]: fuselage, both legs, both feet.
+    pub total_mass: f64,
+    pub layout: Layout,
+    /// The inputs in force (set before each advance).
+    pub inputs: LandingInputs,
+    /// `t_engage`, once the loop is engaged.
+    pub engaged_at: Option<f64>,
+    mounts: [Mount; 2],
+    kinematics: Kinematics,
+    dynamics: Dynamics,
+    evaluation: Evaluation,
+}
+
+impl LandingPlant {
+    /// Validates `params` and builds the plant (all buffers allocated here).
+    pub fn new(params: &LandingParams) -> Result<Self, LandingError> {
+        params.validate()?;
+        let section = Section::new(&params.leg);
+        let chain = Chain::new(&params.chain, &section, params.leg.damping_ratio);
+        let radius = params.fuselage.radius;
+        let legs =
+            [Side::Right, Side::Left].map(|s| LegTerms::new(s, radius, &params.leg, &section));
+        let kinematics = Kinematics::new(
+            params.fuselage.mass,
+            params.fuselage.inertia,
+            &chain,
+            params.foot.mass,
+        );
+        let dynamics = Dynamics::new(&kinematics);
+        let controller = Controller {
+            gains: params.controller,
+            activation: params.activation,
+            reference: params.reference,
+            gear_inertia: gear_inertia(
+                params.fuselage.inertia,
+                &legs,
+                params.foot.mass,
+                section.length,
+            ),
+        };
+        Ok(LandingPlant {
+            params: *params,
+            total_mass: params.fuselage.mass + 2.0 * (section.mass() + params.foot.mass),
+            layout: Layout {
+                coordinates: dynamics.dimension(),
+            },
+            section,
+            controller,
+            inputs: LandingInputs::default(),
+            engaged_at: None,
+            mounts: [Mount::from(&legs[0]), Mount::from(&legs[1])],
+            legs,
+            chain,
+            kinematics,
+            dynamics,
+            evaluation: Evaluation::default(),
+        })
+    }
+
+    /// The leg mounts (body frame).
+    pub fn mounts(&self) -> &[Mount; 2] {
+        &self.mounts
+    }
+
+    /// `W = m_total g` \[N\].
+    pub fn weight(&self) -> f64 {
+        self.total_mass * self.params.gravity
+    }
+
+    /// The first coordinate that moves: 0, or 3 with the fuselage held.
+    fn first_free(&self) -> usize {
+        if self.params.hold_fuselage {
+            FUSELAGE_COORDINATES
+        } else {
+            0
+        }
+    }
+
+    /// The bodies' motion at the last [`LandingPlant::evaluate`] (or
+    /// [`LandingPlant::update_kinematics`]).
+    pub fn kinematics(&self) -> &Kinematics {
+        &self.kinematics
+    }
+
+    /// What the last [`LandingPlant::evaluate`] found.
+    pub fn evaluation(&self) -> &Evaluation {
+        &self.evaluation
+    }
+
+    /// `q̈` of the last [`LandingPlant::evaluate`].
+    pub fn accelerations(&self) -> &[f64] {
+        &self.dynamics.generalized
+    }
+
+    /// Moves the bodies to `q`, `q̇` of `y` with `q̈ = 0` (their
+    /// accelerations are then the velocity-product terms `J̇ q̇`).
+    pub fn update_kinematics(&mut self, y: &[f64]) {
+        let layout = self.layout;
+        self.kinematics.update(
+            &self.mounts,
+            &self.chain,
+            &y[layout.q()],
+            &y[layout.qd()],
+            None,
+        );
+    }
+
+    /// Gives the bodies at `y` the true accelerations, from the `q̈` of the
+    /// last [`LandingPlant::evaluate`] (which must have been at `y`).
+    pub fn accelerate_bodies(&mut self, y: &[f64]) {
+        let layout = self.layout;
+        let qdd = &self.dynamics.generalized;
+        self.kinematics.update(
+            &self.mounts,
+            &self.chain,
+            &y[layout.q()],
+            &y[layout.qd()],
+            Some(qdd),
+        );
+    }
+
+    /// `M(q)` at the state `y` (row-major `n × n`).
+    pub fn mass_matrix(&mut self, y: &[f64]) -> &[f64] {
+        self.update_kinematics(y);
+        self.dynamics.assemble_mass_matrix(&self.kinematics);
+        &self.dynamics.mass_matrix
+    }
+
+    /// Evaluates everything at `(t, y)`: the kinematics, the contacts, the
+    /// command, the wrenches, `M`, `Q` and `q̈`.
+    pub fn evaluate(&mut self, t: f64, y: &[f64]) -> Result<(), LandingError> {
+        let layout = self.layout;
+        let first = self.first_free();
+        self.update_kinematics(y);
+        let (q, qd) = (&y[layout.q()], &y[layout.qd()]);
+        let p = &self.params;
+        let centre = Vector2::new(q[X], q[Y]);
+        let deck = self.inputs.deck(t);
+        let feet = [0, 1].map(|leg| {
+            let foot = self.kinematics.foot(leg).centre;
+            FootContact::new(
+                &p.contact,
+                &p.friction,
+                p.foot.radius,
+                &deck,
+                &(centre + foot.position),
+                &foot.velocity,
+                y[layout.bristle(leg)],
+            )
+        });
+        let levelling =
+            self.controller
+                .command(&self.inputs, self.engaged_at, t, q[ROLL], qd[ROLL]);
+        let tip_moment = -levelling.torque / 2.0;
+        let thrust = p.vehicle.thrust_ratio * self.weight() + self.inputs.thrust.at(t);
+        let thrust_force = thrust * rotate_quarter(super::kinematics::unit(q[ROLL]));
+        let lateral_force = self.inputs.lateral_force.at(t);
+        let vehicle_torque = self.inputs.torque.at(t);
+
+        let dynamics = &mut self.dynamics;
+        for (b, body) in self.kinematics.bodies.iter().enumerate() {
+            dynamics.forces[b] =
+                -body.mass * (body.centre.acceleration + Vector2::new(0.0, p.gravity));
+            dynamics.torques[b] = 0.0;
+        }
+        dynamics.forces[0] += thrust_force + Vector2::new(lateral_force, 0.0);
+        dynamics.torques[0] = vehicle_torque - 2.0 * tip_moment;
+        let n_joints = self.chain.joints();
+        for (leg, foot) in feet.iter().enumerate() {
+            dynamics.torques[self.kinematics.body(leg, n_joints - 1)] += tip_moment;
+            dynamics.forces[self.kinematics.body(leg, n_joints)] += foot.force;
+        }
+        dynamics.assemble_generalized_forces(&self.kinematics);
+        let mut joint_dissipation = 0.0;
+        let mut belt_rate = 0.0;
+        for leg in 0..2 {
+            for j in 0..n_joints {
+                let k = self.kinematics.coordinate(leg, j);
+                let (c, rate) = (self.chain.damping[j], qd[k]);
+                dynamics.generalized[k] -= self.chain.stiffness[j] * q[k] + c * rate;
+                joint_dissipation += c * rate * rate;
+                belt_rate += rate;
+            }
+        }
+        dynamics.assemble_mass_matrix(&self.kinematics);
+        dynamics
+            .solve(first)
+            .map_err(|NotPositiveDefinite| LandingError::MassNotPositiveDefinite { time: t })?;
+        let velocity = Vector2::new(qd[X], qd[Y]);
+        self.evaluation = Evaluation {
+            time: t,
+            deck,
+            feet,
+            levelling,
+            tip_moment,
+            thrust,
+            dissipation: joint_dissipation + feet.iter().map(|f| f.dissipation).sum::<f64>(),
+            input_power: thrust_force.dot(&velocity)
+                + lateral_force * qd[X]
+                + vehicle_torque * qd[ROLL]
+                + tip_moment * belt_rate
+                + feet.iter().map(|f| f.deck_power).sum::<f64>(),
+        };
+        Ok(())
+    }
+}
+
+impl StiffSystem for LandingPlant {
+    type Error = LandingError;
+
+    fn dimension(&self) -> usize {
+        self.layout.dimension()
+    }
+
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), LandingError> {
+        self.evaluate(t, y)?;
+        let layout = self.layout;
+        dy[layout.q()].copy_from_slice(&y[layout.qd()]);
+        dy[layout.qd()].copy_from_slice(&self.dynamics.generalized);
+        let e = &self.evaluation;
+        for leg in 0..2 {
+            dy[layout.bristle(leg)] = e.feet[leg].bristle_rate;
+        }
+        dy[layout.dissipated()] = e.dissipation;
+        dy[layout.input()] = e.input_power;
+        Ok(())
+    }
+}

@@ -1,0 +1,294 @@
+//! Pointwise checks of the landing plant's right-hand side, no integrator:
+//! the mass matrix, the kinetic energy, the power balance and the momentum
+//! balance at random states (LANDING.md §1, §6).
+
+mod landing_support;
+
+use flexgear::landing::kinematics::{FUSELAGE_COORDINATES, ROLL, X, Y};
+use flexgear::landing::{LandingOutputs, LandingParams, LandingPlant};
+use flexgear::model::Ramp;
+use flexgear::solver::stiff::StiffSystem;
+use landing_support::{uniform, Random};
+use nalgebra::DMatrix;
+
+/// Random poses per check.
+const SAMPLES: usize = 20;
+
+/// The two chain kinds the checks run on: Su's PRB 3R and a 7-joint
+/// Hencky chain (the other code path of the chain layout).
+fn chains() -> [LandingParams; 2] {
+    [
+        LandingParams::default(),
+        uniform(LandingParams::default(), 7),
+    ]
+}
+
+/// A random state: fuselage anywhere near the origin, any roll, joints
+/// bent up to ±0.4 rad, all rates random.
+fn random_state(plant: &LandingPlant, rng: &mut Random) -> Vec<f64> {
+    let layout = plant.layout;
+    let mut y = vec![0.0; layout.dimension()];
+    y[X] = rng.uniform(-0.5, 0.5);
+    y[Y] = rng.uniform(-0.5, 0.5);
+    y[ROLL] = rng.uniform(-3.0, 3.0);
+    for joint in &mut y[FUSELAGE_COORDINATES..layout.coordinates] {
+        *joint = rng.uniform(-0.4, 0.4);
+    }
+    for rate in &mut y[layout.qd()] {
+        *rate = rng.uniform(-2.0, 2.0);
+    }
+    for leg in 0..2 {
+        y[layout.bristle(leg)] = rng.uniform(-5e-5, 5e-5);
+    }
+    y
+}
+
+#[test]
+fn mass_matrix_is_symmetric_positive_definite() {
+    let mut rng = Random::new(1);
+    for params in chains() {
+        let mut plant = LandingPlant::new(&params).unwrap();
+        let n = plant.layout.coordinates;
+        for _ in 0..SAMPLES {
+            let y = random_state(&plant, &mut rng);
+            let m = DMatrix::from_row_slice(n, n, plant.mass_matrix(&y));
+            assert_eq!(m, m.transpose(), "M not symmetric");
+            let smallest = m.symmetric_eigenvalues().min();
+            assert!(smallest > 0.0, "smallest eigenvalue {smallest}");
+        }
+    }
+}
+
+/// Central differences of the bodies' positions with step `h` along `q̇`:
+/// truncation O(h²) ≈ 1e-12 of the velocities, rounding 1e-16/h ≈ 1e-10.
+const POSITION_STEP: f64 = 1e-6;
+/// Relative agreement of ½ q̇ᵀ M q̇ with Σ ½ m |v|² + ½ I ω² from those
+/// differences: both errors above with a margin.
+const KINETIC_ENERGY_TOL: f64 = 1e-8;
+
+/// Body positions and angles at `y` moved by `step · q̇`.
+fn poses(plant: &mut LandingPlant, y: &[f64], step: f64) -> Vec<(f64, f64, f64, f64, f64)> {
+    let layout = plant.layout;
+    let mut moved = y.to_vec();
+    for k in layout.q() {
+        moved[k] += step * y[layout.coordinates + k];
+    }
+    plant.update_kinematics(&moved);
+    plant
+        .kinematics()
+        .bodies
+        .iter()
+        .map(|b| {
+            (
+                b.mass,
+                b.inertia,
+                moved[X] + b.centre.position.x,
+                moved[Y] + b.centre.position.y,
+                b.angle,
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn kinetic_energy_from_mass_matrix_equals_body_sum() {
+    let mut rng = Random::new(2);
+    for params in chains() {
+        let mut plant = LandingPlant::new(&params).unwrap();
+        let layout = plant.layout;
+        let n = layout.coordinates;
+        for _ in 0..SAMPLES {
+            let y = random_state(&plant, &mut rng);
+            let m = DMatrix::from_row_slice(n, n, plant.mass_matrix(&y));
+            let qd = nalgebra::DVector::from_column_slice(&y[layout.qd()]);
+            let from_matrix = 0.5 * (qd.transpose() * &m * &qd)[0];
+            let ahead = poses(&mut plant, &y, POSITION_STEP);
+            let behind = poses(&mut plant, &y, -POSITION_STEP);
+            let from_bodies: f64 = ahead
+                .iter()
+                .zip(&behind)
+                .map(|(a, b)| {
+                    let h2 = 2.0 * POSITION_STEP;
+                    let (vx, vy, w) = ((a.2 - b.2) / h2, (a.3 - b.3) / h2, (a.4 - b.4) / h2);
+                    0.5 * a.0 * (vx * vx + vy * vy) + 0.5 * a.1 * w * w
+                })
+                .sum();
+            let relative = (from_matrix - from_bodies).abs() / from_bodies;
+            assert!(relative < KINETIC_ENERGY_TOL, "relative {relative:e}");
+            let outputs = plant.outputs(0.0, &y).unwrap();
+            let relative = (outputs.energy_kinetic - from_matrix).abs() / from_matrix;
+            assert!(relative < KINETIC_ENERGY_TOL, "energy.kinetic {relative:e}");
+        }
+    }
+}
+
+/// Time step of the differences along the flow \[s\]. Second-order central
+/// differences were measured at these states to err by about 1e8 h² W
+/// (up to 1e10 h² W for the 7-joint chain's faster modes); the fourth-order
+/// stencil used here errs by O(h⁴), far below the rounding of energies of
+/// ~100 J, 1e-14 J/h ≈ 1e-6 W at this step.
+const FLOW_STEP: f64 = 1e-6;
+/// Agreement of dE/dt with power.input - dissipation \[W\] (powers of
+/// 1-200 W): the rounding above with a margin of 10.
+const POWER_TOL: f64 = 1e-5;
+
+/// `d/ds` of `value(outputs at y + s f)` at `s = 0`, by the fourth-order
+/// central stencil `(-v(2h) + 8 v(h) - 8 v(-h) + v(-2h)) / 12h`.
+fn rate_along_flow(
+    plant: &mut LandingPlant,
+    t: f64,
+    y: &[f64],
+    h: f64,
+    value: fn(&LandingOutputs) -> f64,
+) -> f64 {
+    let mut v = |s: f64| value(&along_flow(plant, t, y, s));
+    (-v(2.0 * h) + 8.0 * v(h) - 8.0 * v(-h) + v(-2.0 * h)) / (12.0 * h)
+}
+
+/// Outputs at `y + s f(t, y)`, time `t + s`.
+fn along_flow(plant: &mut LandingPlant, t: f64, y: &[f64], s: f64) -> LandingOutputs {
+    let mut dy = vec![0.0; y.len()];
+    plant.rhs(t, y, &mut dy).unwrap();
+    let moved: Vec<f64> = y.iter().zip(&dy).map(|(a, b)| a + s * b).collect();
+    plant.outputs(t + s, &moved).unwrap()
+}
+
+/// Every source and sink on: contact, friction (σ₂ too), dampers, thrust,
+/// inputs, the belt, and a deck that moves and rolls.
+fn everything_on() -> LandingParams {
+    let mut p = LandingParams::default();
+    p.friction.sigma2 = 3.0;
+    p.vehicle.thrust_ratio = 0.3;
+    p
+}
+
+fn moving_inputs(plant: &mut LandingPlant) {
+    let i = &mut plant.inputs;
+    let ramp = |value, slope| Ramp {
+        value,
+        slope,
+        origin: 0.0,
+    };
+    i.deck_x = ramp(0.02, 0.3);
+    i.deck_y = ramp(-0.01, -0.2);
+    i.deck_roll = ramp(0.1, 0.05);
+    // The rates consistent with the positions' slopes (a deck moving at
+    // constant velocity): the contact's δ̇ uses the rate inputs, the gap the
+    // positions, and the energy balance holds when they agree.
+    i.deck_x_rate = ramp(0.3, 0.0);
+    i.deck_y_rate = ramp(-0.2, 0.0);
+    i.deck_roll_rate = ramp(0.05, 0.0);
+    i.thrust = ramp(40.0, 10.0);
+    i.lateral_force = ramp(-5.0, 3.0);
+    i.torque = ramp(2.0, -1.0);
+    plant.engaged_at = Some(-0.1);
+}
+
+/// Lowers the fuselage along the deck normal until the lower foot
+/// penetrates by `depth`.
+fn press(plant: &mut LandingPlant, t: f64, y: &mut [f64], depth: f64) {
+    plant.outputs(t, y).unwrap();
+    let deck = plant.evaluation().deck;
+    let lowest = (0..2)
+        .map(|leg| plant.evaluation().feet[leg].gap)
+        .fold(f64::INFINITY, f64::min);
+    let shift = (lowest + depth) * deck.normal();
+    y[X] -= shift.x;
+    y[Y] -= shift.y;
+}
+
+#[test]
+fn energy_rate_equals_input_minus_dissipation() {
+    let mut rng = Random::new(3);
+    for params in chains().map(|p| LandingParams {
+        friction: everything_on().friction,
+        vehicle: everything_on().vehicle,
+        ..p
+    }) {
+        let mut plant = LandingPlant::new(&params).unwrap();
+        moving_inputs(&mut plant);
+        let t = 0.05;
+        let mut contacts = 0;
+        for sample in 0..SAMPLES {
+            let mut y = random_state(&plant, &mut rng);
+            // Odd samples: the lower foot 0.2-3 mm into the deck; even: 5 cm clear.
+            let depth = if sample % 2 == 1 {
+                rng.uniform(2e-4, 3e-3)
+            } else {
+                -0.05
+            };
+            press(&mut plant, t, &mut y, depth);
+            let now = plant.outputs(t, &y).unwrap();
+            contacts += now.feet.iter().filter(|f| f.in_contact).count();
+            let rate = rate_along_flow(&mut plant, t, &y, FLOW_STEP, |o| o.energy_total);
+            let balance = now.power_input - now.power_dissipated;
+            assert!(
+                (rate - balance).abs() < POWER_TOL,
+                "dE/dt {rate} vs {balance} (input {}, dissipated {})",
+                now.power_input,
+                now.power_dissipated
+            );
+        }
+        assert!(
+            contacts >= SAMPLES / 2 - 1,
+            "only {contacts} feet in contact"
+        );
+    }
+}
+
+/// Step of the momentum differences \[s\]: at random states the chain's
+/// joint accelerations reach 1e6 rad/s², so the step is shorter than for
+/// the energy; momenta of ~40 kg·m/s round to 1e-14/h ≈ 1e-7 N.
+const MOMENTUM_STEP: f64 = 1e-7;
+/// Agreement of d(momentum)/dt with the applied forces, relative to their
+/// size plus 1 N: the rounding above with a margin of 10.
+const MOMENTUM_TOL: f64 = 1e-6;
+
+#[test]
+fn momentum_rates_equal_external_forces_in_free_flight() {
+    let mut rng = Random::new(4);
+    for params in chains() {
+        let params = LandingParams {
+            gravity: 0.0,
+            ..params
+        };
+        for with_inputs in [false, true] {
+            let mut plant = LandingPlant::new(&params).unwrap();
+            if with_inputs {
+                moving_inputs(&mut plant);
+            }
+            plant.inputs.deck_y = Ramp {
+                value: -10.0,
+                ..Ramp::default()
+            };
+            let t = 0.05;
+            for _ in 0..SAMPLES {
+                let y = random_state(&plant, &mut rng);
+                let now = plant.outputs(t, &y).unwrap();
+                assert!(now.feet.iter().all(|f| !f.in_contact));
+                let mut d = |f| rate_along_flow(&mut plant, t, &y, MOMENTUM_STEP, f);
+                let errors = [
+                    d(|o| o.momentum_x),
+                    d(|o| o.momentum_y),
+                    d(|o| o.angular_momentum),
+                ];
+                let i = &plant.inputs;
+                let thrust = plant.evaluation().thrust;
+                let force = [
+                    -thrust * y[ROLL].sin() + i.lateral_force.at(t),
+                    thrust * y[ROLL].cos(),
+                ];
+                let torque = i.torque.at(t) + y[X] * force[1] - y[Y] * force[0];
+                let scale = 1.0 + force[0].abs() + force[1].abs() + torque.abs();
+                let errors = [
+                    errors[0] - force[0],
+                    errors[1] - force[1],
+                    errors[2] - torque,
+                ];
+                for e in errors {
+                    assert!(e.abs() < MOMENTUM_TOL * scale, "{errors:?}");
+                }
+            }
+        }
+    }
+}

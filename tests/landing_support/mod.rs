@@ -1,0 +1,108 @@
+//! Shared helpers of the landing tests: scenario builders, a small
+//! deterministic random generator, finite-difference linearization and a
+//! static solver on the plant's own right-hand side.
+#![allow(dead_code)] // each test binary uses what it needs
+
+use flexgear::landing::params::ChainKind;
+use flexgear::landing::{LandingParams, LandingPlant};
+use flexgear::solver::stiff::StiffSystem;
+use nalgebra::{DMatrix, DVector};
+
+/// xorshift64* (Vigna 2016): reproducible pseudo-random numbers without a
+/// dependency.
+pub struct Random(u64);
+
+impl Random {
+    pub fn new(seed: u64) -> Self {
+        Random(seed.max(1))
+    }
+
+    /// Uniform in `[lo, hi)`.
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
+        lo + (hi - lo) * (bits as f64 / (1u64 << 53) as f64)
+    }
+}
+
+/// No damping of any kind, no friction, no control, no thrust.
+pub fn conservative() -> LandingParams {
+    let mut p = LandingParams::default();
+    p.leg.damping_ratio = 0.0;
+    p.contact.damping = 0.0;
+    p.friction.static_coefficient = 0.0;
+    p.friction.coulomb = 0.0;
+    p.friction.sigma1 = 0.0;
+    p.friction.sigma2 = 0.0;
+    p.activation.enabled = false;
+    p
+}
+
+/// A uniform Hencky chain of `joints` joints.
+pub fn uniform(mut p: LandingParams, joints: i32) -> LandingParams {
+    p.chain.kind = ChainKind::Uniform;
+    p.chain.joints = joints;
+    p
+}
+
+/// `∂f/∂y` by central differences, step `1e-7 (1 + |y_k|)`.
+pub fn jacobian(plant: &mut LandingPlant, t: f64, y: &[f64]) -> DMatrix<f64> {
+    let n = y.len();
+    let mut out = DMatrix::zeros(n, n);
+    let (mut plus, mut minus) = (vec![0.0; n], vec![0.0; n]);
+    let mut probe = y.to_vec();
+    for k in 0..n {
+        let h = 1e-7 * (1.0 + y[k].abs());
+        probe[k] = y[k] + h;
+        plant.rhs(t, &probe, &mut plus).unwrap();
+        probe[k] = y[k] - h;
+        plant.rhs(t, &probe, &mut minus).unwrap();
+        probe[k] = y[k];
+        for i in 0..n {
+            out[(i, k)] = (plus[i] - minus[i]) / (2.0 * h);
+        }
+    }
+    out
+}
+
+/// The accelerations `q̈` of the free coordinates at `y`.
+fn residual(plant: &mut LandingPlant, y: &[f64], free: &[usize]) -> DVector<f64> {
+    let layout = plant.layout;
+    let mut dy = vec![0.0; y.len()];
+    plant.rhs(0.0, y, &mut dy).unwrap();
+    DVector::from_iterator(free.len(), free.iter().map(|&k| dy[layout.coordinates + k]))
+}
+
+/// Static equilibrium: Newton on `q̈(q, q̇ = 0) = 0` over the coordinates
+/// `free` (finite-difference Jacobian, least-squares steps so that a neutral
+/// direction does not stop it), from `y`. Returns the state at rest.
+pub fn rest(plant: &mut LandingPlant, y: &[f64], free: &[usize]) -> Vec<f64> {
+    /// Accelerations below this are rest (m/s², rad/s²): 1e-12 of g.
+    const REST: f64 = 1e-10;
+    let layout = plant.layout;
+    let mut state = y.to_vec();
+    state[layout.qd()].fill(0.0);
+    for _ in 0..100 {
+        let r = residual(plant, &state, free);
+        if r.amax() < REST {
+            return state;
+        }
+        let mut jac = DMatrix::zeros(free.len(), free.len());
+        for (c, &k) in free.iter().enumerate() {
+            let h = 1e-7 * (1.0 + state[k].abs());
+            let mut probe = state.clone();
+            probe[k] += h;
+            let rp = residual(plant, &probe, free);
+            probe[k] -= 2.0 * h;
+            let rm = residual(plant, &probe, free);
+            jac.set_column(c, &((rp - rm) / (2.0 * h)));
+        }
+        let step = jac.svd(true, true).solve(&(-r), 1e-12).unwrap();
+        for (c, &k) in free.iter().enumerate() {
+            state[k] += step[c];
+        }
+    }
+    panic!("no static equilibrium found");
+}
