@@ -260,8 +260,23 @@ impl LandingPlant {
     /// Evaluates everything at `(t, y)`: the kinematics, the contacts, the
     /// command, the wrenches, `M`, `Q` and `q̈`.
     pub fn evaluate(&mut self, t: f64, y: &[f64]) -> Result<(), LandingError> {
-        let layout = self.layout;
+        self.assemble(t, y);
         let first = self.first_free();
+        self.dynamics
+            .solve(first)
+            .map_err(|NotPositiveDefinite| LandingError::MassNotPositiveDefinite { time: t })
+    }
+
+    /// The generalized forces `Q(t, y)` (everything of
+    /// [`LandingPlant::evaluate`] but the solve): what statics set to zero.
+    pub fn generalized_forces(&mut self, t: f64, y: &[f64]) -> &[f64] {
+        self.assemble(t, y);
+        &self.dynamics.generalized
+    }
+
+    /// The kinematics, contacts, command, wrenches, `Q` and `M` at `(t, y)`.
+    fn assemble(&mut self, t: f64, y: &[f64]) {
+        let layout = self.layout;
         self.update_kinematics(y);
         let (q, qd) = (&y[layout.q()], &y[layout.qd()]);
         let p = &self.params;
@@ -314,9 +329,6 @@ impl LandingPlant {
             }
         }
         dynamics.assemble_mass_matrix(&self.kinematics);
-        dynamics
-            .solve(first)
-            .map_err(|NotPositiveDefinite| LandingError::MassNotPositiveDefinite { time: t })?;
         let velocity = Vector2::new(qd[X], qd[Y]);
         self.evaluation = Evaluation {
             time: t,
@@ -332,7 +344,6 @@ impl LandingPlant {
                 + tip_moment * belt_rate
                 + feet.iter().map(|f| f.deck_power).sum::<f64>(),
         };
-        Ok(())
     }
 }
 

@@ -67,26 +67,23 @@ pub fn jacobian(plant: &mut LandingPlant, t: f64, y: &[f64]) -> DMatrix<f64> {
     out
 }
 
-/// The accelerations `q̈` of the free coordinates at `y`.
-fn residual(plant: &mut LandingPlant, y: &[f64], free: &[usize]) -> DVector<f64> {
-    let layout = plant.layout;
-    let mut dy = vec![0.0; y.len()];
-    plant.rhs(0.0, y, &mut dy).unwrap();
-    DVector::from_iterator(free.len(), free.iter().map(|&k| dy[layout.coordinates + k]))
+/// The generalized forces `Q` of the coordinates `free` at `y`.
+fn generalized_forces(plant: &mut LandingPlant, y: &[f64], free: &[usize]) -> DVector<f64> {
+    let q = plant.generalized_forces(0.0, y);
+    DVector::from_iterator(free.len(), free.iter().map(|&k| q[k]))
 }
 
-/// Static equilibrium: Newton on `q̈(q, q̇ = 0) = 0` over the coordinates
+/// Static equilibrium: Newton on `Q(q, q̇ = 0) = 0` over the coordinates
 /// `free` (finite-difference Jacobian, least-squares steps so that a neutral
-/// direction does not stop it), from `y`. Returns the state at rest.
-pub fn rest(plant: &mut LandingPlant, y: &[f64], free: &[usize]) -> Vec<f64> {
-    /// Accelerations below this are rest (m/s², rad/s²): 1e-12 of g.
-    const REST: f64 = 1e-10;
+/// direction does not stop it), from `y`, until `|Q| < tolerance`. Returns
+/// the state at rest.
+pub fn rest(plant: &mut LandingPlant, y: &[f64], free: &[usize], tolerance: f64) -> Vec<f64> {
     let layout = plant.layout;
     let mut state = y.to_vec();
     state[layout.qd()].fill(0.0);
     for _ in 0..100 {
-        let r = residual(plant, &state, free);
-        if r.amax() < REST {
+        let r = generalized_forces(plant, &state, free);
+        if r.amax() < tolerance {
             return state;
         }
         let mut jac = DMatrix::zeros(free.len(), free.len());
@@ -94,9 +91,9 @@ pub fn rest(plant: &mut LandingPlant, y: &[f64], free: &[usize]) -> Vec<f64> {
             let h = 1e-7 * (1.0 + state[k].abs());
             let mut probe = state.clone();
             probe[k] += h;
-            let rp = residual(plant, &probe, free);
+            let rp = generalized_forces(plant, &probe, free);
             probe[k] -= 2.0 * h;
-            let rm = residual(plant, &probe, free);
+            let rm = generalized_forces(plant, &probe, free);
             jac.set_column(c, &((rp - rm) / (2.0 * h)));
         }
         let step = jac.svd(true, true).solve(&(-r), 1e-12).unwrap();
