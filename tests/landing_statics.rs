@@ -13,7 +13,7 @@ use flexgear::landing::chain::CANTILEVER_FIRST_EIGENVALUE;
 use flexgear::landing::kinematics::{FUSELAGE_COORDINATES, ROLL};
 use flexgear::landing::{LandingParams, LandingPlant};
 use flexgear::model::leg::Section;
-use landing_support::{jacobian, rest, uniform};
+use landing_support::{jacobian, rest, rest_on_deck, uniform};
 use nalgebra::{DMatrix, Rotation2};
 
 /// Right leg.
@@ -248,4 +248,30 @@ fn uniform_chain_first_frequency_converges_to_beam() {
         previous = Some(error);
     }
     assert!(previous.unwrap().abs() < FREQUENCY_TOL);
+}
+
+/// The normal forces at rest against the weight \[N\]: the static solve's
+/// tolerance on the generalized forces.
+const WEIGHT_TOL: f64 = 1e-8;
+
+#[test]
+fn normal_forces_carry_the_weight_at_rest_on_a_level_deck() {
+    for params in [
+        LandingParams::default(),
+        uniform(LandingParams::default(), 8),
+    ] {
+        let mut plant = LandingPlant::new(&params).unwrap();
+        let y = rest_on_deck(&mut plant);
+        let out = plant.outputs(0.0, &y).unwrap();
+        let carried: f64 = out.feet.iter().map(|f| f.normal_force).sum();
+        println!(
+            "at rest: feet {:.4} N + {:.4} N, weight {:.4} N, legs bent to {:.2} mm at the tip",
+            out.feet[0].normal_force,
+            out.feet[1].normal_force,
+            plant.weight(),
+            1e3 * out.legs[0].tip_deflection
+        );
+        assert!((carried - plant.weight()).abs() < WEIGHT_TOL, "{carried}");
+        assert!(out.feet.iter().all(|f| f.friction_force == 0.0));
+    }
 }

@@ -75,7 +75,8 @@ fn generalized_forces(plant: &mut LandingPlant, y: &[f64], free: &[usize]) -> DV
 
 /// Static equilibrium: Newton on `Q(q, q̇ = 0) = 0` over the coordinates
 /// `free` (finite-difference Jacobian, least-squares steps so that a neutral
-/// direction does not stop it), from `y`, until `|Q| < tolerance`. Returns
+/// direction does not stop it; each step halved until the residual falls),
+/// from `y`, until `|Q| < tolerance`. Returns
 /// the state at rest.
 pub fn rest(plant: &mut LandingPlant, y: &[f64], free: &[usize], tolerance: f64) -> Vec<f64> {
     let layout = plant.layout;
@@ -96,10 +97,33 @@ pub fn rest(plant: &mut LandingPlant, y: &[f64], free: &[usize], tolerance: f64)
             let rm = generalized_forces(plant, &probe, free);
             jac.set_column(c, &((rp - rm) / (2.0 * h)));
         }
-        let step = jac.svd(true, true).solve(&(-r), 1e-12).unwrap();
-        for (c, &k) in free.iter().enumerate() {
-            state[k] += step[c];
-        }
+        let step = jac.svd(true, true).solve(&(-&r), 1e-12).unwrap();
+        // Backtracking: halve the step until the residual falls (contact
+        // makes Q kinked where a foot lifts off).
+        let mut scale = 1.0;
+        state = loop {
+            let mut trial = state.clone();
+            for (c, &k) in free.iter().enumerate() {
+                trial[k] += scale * step[c];
+            }
+            if generalized_forces(plant, &trial, free).norm() < r.norm() || scale < 1e-6 {
+                break trial;
+            }
+            scale /= 2.0;
+        };
     }
     panic!("no static equilibrium found");
+}
+
+/// The gear at rest on the level still deck at the origin (bristles
+/// relaxed, so the feet have slid to where the legs' bending puts them):
+/// Newton on all coordinates from the start pose lowered to 0.5 mm
+/// penetration, until the generalized forces are below 1e-9 (N, N·m).
+pub fn rest_on_deck(plant: &mut LandingPlant) -> Vec<f64> {
+    /// Q at rest \[N, N·m\] (loads ~100).
+    const STATIC_TOL: f64 = 1e-9;
+    let mut y = plant.initial_state(0.0);
+    y[1] -= plant.params.init.clearance + 5e-4;
+    let free: Vec<usize> = (0..plant.layout.coordinates).collect();
+    rest(plant, &y, &free, STATIC_TOL)
 }
