@@ -8,42 +8,31 @@ use flexgear::model::params::ControllerParams;
 use landing_support::{jacobian, rest_on_deck};
 use nalgebra::Complex;
 
-/// Eigenvalues of the linearization at rest on a level still deck, loop
-/// engaged and ramped in.
-fn on_deck(params: &LandingParams) -> Vec<Complex<f64>> {
+/// Eigenvalues of the linearization of `params`' closed loop (engaged and
+/// ramped in) at the state `at` gives for the plant.
+fn eigenvalues(params: &LandingParams, at: fn(&mut LandingPlant) -> Vec<f64>) -> Vec<Complex<f64>> {
     let mut plant = LandingPlant::new(params).unwrap();
     plant.engaged_at = Some(-1.0);
-    let y = rest_on_deck(&mut plant);
-    sorted(
-        jacobian(&mut plant, 0.0, &y)
-            .complex_eigenvalues()
-            .iter()
-            .copied()
-            .collect(),
-    )
+    let y = at(&mut plant);
+    jacobian(&mut plant, 0.0, &y)
+        .complex_eigenvalues()
+        .iter()
+        .copied()
+        .collect()
 }
 
-/// By size.
-fn sorted(mut l: Vec<Complex<f64>>) -> Vec<Complex<f64>> {
-    l.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
-    l
+/// At rest on a level still deck.
+fn on_deck(params: &LandingParams) -> Vec<Complex<f64>> {
+    eigenvalues(params, rest_on_deck)
 }
 
+/// In flight: `g = 0` (the internal dynamics of free fall), deck far away.
 fn in_flight(params: &LandingParams) -> Vec<Complex<f64>> {
     let mut p = *params;
     p.gravity = 0.0;
     p.init.clearance = 10.0;
     p.init.sink_rate = 0.0;
-    let mut plant = LandingPlant::new(&p).unwrap();
-    plant.engaged_at = Some(-1.0);
-    let y = plant.initial_state(0.0);
-    sorted(
-        jacobian(&mut plant, 0.0, &y)
-            .complex_eigenvalues()
-            .iter()
-            .copied()
-            .collect(),
-    )
+    eigenvalues(&p, |plant| plant.initial_state(0.0))
 }
 
 /// Eigenvalues smaller than this are the free translations and the
