@@ -107,9 +107,11 @@ impl Chain {
     }
 
     /// The bending moment at the clamp (`s = 0`) from the first two joint
-    /// moments `m_1`, `m_2` (`None` with one joint): the line through the first two joints' moments, evaluated at
-    /// `s = 0`, which is exact for a tip load at rest (the moment is linear
-    /// in `s` there); with one joint, that joint's moment.
+    /// moments `m_1`, `m_2` (`None` with one joint): the line through them,
+    /// evaluated at `s = 0`, which is exact for a tip load at rest while the
+    /// stub and the first segment are aligned (the moment is then linear in
+    /// `s`; at large deflection it errs by the stub's turn against the first
+    /// segment, `s_1 |F| sin α_1`); with one joint, that joint's moment.
     ///
     /// ```text
     /// M_root = m_1 - (m_2 - m_1) s_1/(s_2 - s_1)

@@ -24,6 +24,7 @@
 //! reaction `-M_i` are both inside that interaction, so they do not appear.
 
 use super::kinematics::{cross, ROLL, X, Y};
+use super::metrics::Sample;
 use super::plant::{LandingError, LandingPlant};
 use nalgebra::{Rotation2, Vector2};
 
@@ -155,6 +156,22 @@ impl LandingPlant {
         }
     }
 
+    /// What the landing metrics read at `(t, y)`.
+    pub fn sample(&mut self, t: f64, y: &[f64]) -> Result<Sample, LandingError> {
+        self.evaluate(t, y)?;
+        let e = *self.evaluation();
+        Ok(Sample {
+            time: t,
+            in_contact: e.feet.map(|f| f.in_contact()),
+            deck_coordinates: e.feet.map(|f| e.deck.along(&f.point)),
+            normal_forces: e.feet.map(|f| f.normal_force),
+            stress_ratios: [0, 1].map(|leg| self.leg_outputs(leg, y).stress_ratio),
+            roll_error: e.levelling.error,
+            roll_relative_to_deck: y[ROLL] - e.deck.roll,
+            deck_clearance: self.deck_clearance(y),
+        })
+    }
+
     /// `fuselage.deckClearance` at state `y` for the deck of the last
     /// evaluation.
     pub fn deck_clearance(&self, y: &[f64]) -> f64 {
@@ -220,7 +237,7 @@ impl LandingPlant {
         let kinematics = self.kinematics();
         let (mut gear_force, mut gear_torque) = (Vector2::zeros(), 0.0);
         for leg in 0..2 {
-            for b in kinematics.body(leg, 0)..=kinematics.body(leg, self.chain.joints()) {
+            for b in kinematics.beyond(leg, 0) {
                 let body = &kinematics.bodies[b];
                 let mut external = -body.mass * g * Vector2::y();
                 if b == kinematics.body(leg, self.chain.joints()) {

@@ -32,7 +32,8 @@ use super::control::{gear_inertia, Controller, Levelling};
 use super::dynamics::{Dynamics, NotPositiveDefinite};
 use super::inputs::LandingInputs;
 use super::kinematics::{Kinematics, Mount, FUSELAGE_COORDINATES, ROLL, X, Y};
-use super::params::LandingParams;
+use super::metrics::LandingMetrics;
+use super::params::{Engage, LandingParams};
 use crate::model::leg::{rotate_quarter, LegTerms, Section, Side};
 use crate::model::params::ParamError;
 use crate::solver::stiff::StiffSystem;
@@ -47,6 +48,8 @@ pub enum LandingError {
     /// `M(q)` lost positive definiteness at time `t` (a pose far outside
     /// the model, e.g. a leg folded through itself after a crash).
     MassNotPositiveDefinite { time: f64 },
+    /// The integrator refused the `solver.*` tolerances (its message).
+    Tolerances(String),
 }
 
 impl fmt::Display for LandingError {
@@ -56,6 +59,7 @@ impl fmt::Display for LandingError {
             LandingError::MassNotPositiveDefinite { time } => {
                 write!(f, "mass matrix not positive definite at t = {time} s")
             }
+            LandingError::Tolerances(message) => f.write_str(message),
         }
     }
 }
@@ -134,8 +138,10 @@ pub struct LandingPlant {
     pub layout: Layout,
     /// The inputs in force (set before each advance).
     pub inputs: LandingInputs,
-    /// `t_engage`, once the loop is engaged.
+    /// `t_engage`, once the loop is engaged (a discrete state).
     pub engaged_at: Option<f64>,
+    /// The landing metrics so far (a discrete state).
+    pub metrics: LandingMetrics,
     mounts: [Mount; 2],
     kinematics: Kinematics,
     dynamics: Dynamics,
@@ -179,6 +185,7 @@ impl LandingPlant {
             controller,
             inputs: LandingInputs::default(),
             engaged_at: None,
+            metrics: LandingMetrics::default(),
             mounts: [Mount::from(&legs[0]), Mount::from(&legs[1])],
             legs,
             chain,
@@ -344,6 +351,23 @@ impl LandingPlant {
                 + tip_moment * belt_rate
                 + feet.iter().map(|f| f.deck_power).sum::<f64>(),
         };
+    }
+}
+
+impl LandingPlant {
+    /// Updates the discrete states at the end of an accepted step `(t, y)`
+    /// (and at the start): the landing metrics, and the engage time at the
+    /// first touchdown when `controller.engage = 1`.
+    pub fn accept(&mut self, t: f64, y: &[f64]) -> Result<(), LandingError> {
+        let sample = self.sample(t, y)?;
+        self.metrics.update(&sample);
+        if self.engaged_at.is_none()
+            && self.params.activation.engage == Engage::AtTouchdown
+            && self.metrics.touched_down()
+        {
+            self.engaged_at = Some(self.metrics.touchdown_time);
+        }
+        Ok(())
     }
 }
 
