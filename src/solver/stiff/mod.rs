@@ -1,7 +1,99 @@
-//! The stiff integrator of the landing model (interface; the method is in
-//! progress). A first-order system `y' = f(t, y)` of a dimension known only at
-//! run time (the legs' joint count is a parameter), integrated with error
-//! control to exact end times, allocating nothing while stepping.
+//! The stiff integrator of the landing model: RODAS4, a linearly implicit
+//! (Rosenbrock) method of order 4 with an embedded order-3 error estimate,
+//! L-stable and stiffly accurate, for a first-order system `y' = f(t, y)` of
+//! a dimension known only at run time (the legs' joint count is a
+//! parameter), integrated with error control to exact end times, allocating
+//! nothing while stepping.
+//!
+//! # The problem
+//!
+//! The landing model (`LANDING.md` §1-§3) is a planar multibody system with
+//! penalty contact and LuGre friction: a foot on the deck is a 2000 rad/s
+//! spring with a 10⁴ 1/s damper, a sticking bristle state relaxes at about
+//! 6000 rad/s, the chain modes of a uniform leg reach tens of thousands of
+//! rad/s, and all of these switch on and off as the feet touch, lift, stick
+//! and slip: `f` is continuous but has kinks. The motion that matters (free
+//! fall, bounces, the legs' first mode near 200 rad/s, the controller)
+//! is a thousand times slower.
+//!
+//! # Why RODAS4
+//!
+//! - Stiff and L-stable: the fast, damped modes are damped out in one step
+//!   of any size (`R(∞) = 0`), instead of limiting the step to about
+//!   `3/ω` as an explicit method would; the step follows the accuracy of
+//!   the slow motion.
+//! - Stiffly accurate (the solution is the last stage's argument plus a
+//!   last correction, all at `t₀ + h`): no order reduction to speak of on
+//!   very stiff components (Prothero-Robinson with λ = −10⁶ reaches the
+//!   tolerance, see `tests/stiff_solver.rs`), and quasi-static components
+//!   (a sticking foot, a pressed contact spring) are on their slow manifold
+//!   after each step.
+//! - Linearly implicit: one LU factorization of `I/(hγ) − J` per step and
+//!   six solves, no Newton iteration that could fail to converge at a kink.
+//!   A step across a kink of `f` only has a larger error (`O(h²)`), which
+//!   the embedded estimate sees, and the controller shrinks the step with
+//!   the order it observes (see [`Rodas4::advance_to`]), so contact onset
+//!   and stick/slip transitions cost a few rejections, not a stall.
+//! - Cheap Jacobians for small dense systems: `n` = 22 to 90 here, so the
+//!   LU costs microseconds, and the Jacobian comes from
+//!   [`StiffSystem::jacobian`] or from `n` forward differences.
+//! - Order 4 with a continuous extension of order 3 (dense output over each
+//!   step, [`AcceptedStep::interpolate`]), for the plant's event detection
+//!   between steps.
+//!
+//! The project's exponential integrator ([`crate::solver::Integrator`])
+//! solves a *constant* linear part exactly and only integrates a smooth
+//! remainder. Here the stiff linear part is not constant: the contact
+//! spring and damper exist only while a foot touches, the bristle
+//! stiffness `F_n σ₀` changes with the normal force and vanishes in flight
+//! or when sliding, and the chain's stiffness matrix in absolute
+//! coordinates rotates with the legs' large deflections. Splitting off any
+//! fixed linear part would leave a stiff, switching remainder for an
+//! explicit method. A Rosenbrock method re-linearizes at every step, which
+//! is exactly what the switching needs.
+//!
+//! The method's coefficients, their source and a test of their order
+//! conditions are in `tableau.rs`; the LU (in place, on a buffer allocated
+//! once, because nalgebra's dynamic LU allocates per factorization) in
+//! `lu.rs`; the stepping, error norm and step-size control in
+//! [`Rodas4::advance_to`].
+//!
+//! # Use
+//!
+//! ```
+//! use flexgear::solver::stiff::{Rodas4, StiffSystem};
+//! use flexgear::solver::Tolerances;
+//!
+//! /// y' = -1000 (y - cos t) - sin t, with the solution y = cos t
+//! struct Relaxation;
+//!
+//! impl StiffSystem for Relaxation {
+//!     type Error = std::convert::Infallible;
+//!     fn dimension(&self) -> usize {
+//!         1
+//!     }
+//!     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
+//!         dy[0] = -1000.0 * (y[0] - t.cos()) - t.sin();
+//!         Ok(())
+//!     }
+//! }
+//!
+//! let tolerances = Tolerances { relative: 1e-6, absolute: 1e-9, max_step: 0.1 };
+//! let mut integrator = Rodas4::new(1, tolerances).unwrap();
+//! let (mut t, mut y) = (0.0, [1.0]);
+//! integrator.advance_to(&mut Relaxation, &mut t, &mut y, 2.0).unwrap();
+//! assert_eq!(t, 2.0);
+//! assert!((y[0] - 2.0f64.cos()).abs() < 1e-5);
+//! // Save the step-size memory with the state; restore it to continue.
+//! let memory = integrator.memory();
+//! integrator.restore(memory);
+//! ```
+
+mod lu;
+mod rodas4;
+mod tableau;
+
+pub use rodas4::{InvalidTolerances, PreviousStep, Rodas4, StepMemory, StiffStats};
 
 /// A first-order system `y' = f(t, y)` for the stiff integrator.
 ///
@@ -9,6 +101,11 @@
 /// has that length. Implementations keep whatever scratch space they need
 /// inside `self` (allocated once, at construction), so that `rhs` and
 /// `jacobian` never allocate.
+///
+/// Only `dimension` and `rhs` are required. The other methods (added for
+/// the landing model; each has a default that is always correct) let a
+/// system supply derivatives, scale the error control per component and
+/// observe accepted steps.
 pub trait StiffSystem {
     /// What the right-hand side can fail with (a singular mass matrix, ...).
     type Error;
@@ -26,5 +123,79 @@ pub trait StiffSystem {
     fn jacobian(&mut self, t: f64, y: &[f64], jacobian: &mut [f64]) -> Result<bool, Self::Error> {
         let _ = (t, y, jacobian);
         Ok(false)
+    }
+
+    /// Writes `∂f/∂t` at `(t, y)` into `dfdt` and returns `Ok(true)`; the
+    /// default returns `Ok(false)`, and the integrator then forms it by a
+    /// forward difference (one more evaluation of [`StiffSystem::rhs`] per
+    /// step). An autonomous system writes zeros.
+    fn time_derivative(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        dfdt: &mut [f64],
+    ) -> Result<bool, Self::Error> {
+        let _ = (t, y, dfdt);
+        Ok(false)
+    }
+
+    /// Writes a factor per component by which the absolute tolerance is
+    /// multiplied (default 1 for all): for states of very different natural
+    /// sizes, such as LuGre bristle deflections (`z` stays below
+    /// `μ_s/σ₀ ≈ 7e-5 m`) next to positions in metres and energies in
+    /// joules. Read once at the start of every advance.
+    fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
+        factors.fill(1.0);
+    }
+
+    /// Called after every accepted step, with the step and its dense output
+    /// (for maxima over the run, or to locate an event between steps). The
+    /// default does nothing. An error stops the advance (reported as
+    /// [`crate::solver::SolverError::System`] at the step's end, where the
+    /// state then is).
+    fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), Self::Error> {
+        let _ = step;
+        Ok(())
+    }
+}
+
+/// An accepted step from `(t_start, y_start)` to `(t, y)`, with the
+/// continuous extension of RODAS4 over it (order 3, see `tableau.rs`).
+#[derive(Clone, Copy, Debug)]
+pub struct AcceptedStep<'a> {
+    /// Start of the step \[s\].
+    pub t_start: f64,
+    /// End of the step \[s\].
+    pub t: f64,
+    /// The state at `t_start`.
+    pub y_start: &'a [f64],
+    /// The state at `t`.
+    pub y: &'a [f64],
+    /// `w₁`, `w₂` of the continuous extension.
+    dense: [&'a [f64]; 2],
+}
+
+impl<'a> AcceptedStep<'a> {
+    fn new(t_start: f64, t: f64, y_start: &'a [f64], y: &'a [f64], dense: [&'a [f64]; 2]) -> Self {
+        AcceptedStep {
+            t_start,
+            t,
+            y_start,
+            y,
+            dense,
+        }
+    }
+
+    /// The state at `time` (within `[t_start, t]`; outside it this
+    /// extrapolates the cubic) into `out`:
+    /// `y(t₀ + s h) = (1 − s) y₀ + s (y₁ + (1 − s)(w₁ + s w₂))`. Exact at
+    /// both ends; error `O(h⁴)` in between.
+    pub fn interpolate(&self, time: f64, out: &mut [f64]) {
+        let s = (time - self.t_start) / (self.t - self.t_start);
+        let [w1, w2] = self.dense;
+        for ((((o, y0), y1), a), b) in out.iter_mut().zip(self.y_start).zip(self.y).zip(w1).zip(w2)
+        {
+            *o = (1.0 - s) * y0 + s * (y1 + (1.0 - s) * (a + s * b));
+        }
     }
 }

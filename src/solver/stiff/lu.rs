@@ -1,0 +1,145 @@
+//! A dense LU factorization with partial pivoting, in place on a buffer
+//! allocated once.
+//!
+//! Why not nalgebra: `DMatrix::lu()` takes the matrix by value and returns a
+//! new `LU` holding a new permutation sequence, so each factorization of a
+//! dynamically sized matrix allocates (a step of the integrator factorizes
+//! once, or again after a rejection). The integrator must not allocate
+//! while stepping, and the matrices are small (22 to 90 rows), where a
+//! plain row-major Doolittle loop is as fast as anything.
+//!
+//! Algorithm: Gaussian elimination with row interchanges (G. H. Golub and
+//! C. F. Van Loan, *Matrix Computations*, 4th ed., §3.4, partial pivoting):
+//! `P A = L U`, `L` unit lower triangular stored below the diagonal, `U` on
+//! and above it, the interchange of step `k` in `pivots[k]`.
+
+/// `P A = L U` of an `n × n` matrix, row-major.
+#[derive(Clone, Debug)]
+pub(crate) struct Lu {
+    n: usize,
+    /// `L` (strictly lower part, unit diagonal implied) and `U`.
+    factors: Vec<f64>,
+    /// Row `k` was interchanged with row `pivots[k] ≥ k` at step `k`.
+    pivots: Vec<usize>,
+}
+
+/// An exactly zero pivot: the matrix is singular in floating point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Singular;
+
+impl Lu {
+    /// Room for an `n × n` factorization.
+    pub(crate) fn new(n: usize) -> Self {
+        Lu {
+            n,
+            factors: vec![0.0; n * n],
+            pivots: vec![0; n],
+        }
+    }
+
+    /// The buffer the matrix to factorize is written into (row-major).
+    pub(crate) fn matrix_mut(&mut self) -> &mut [f64] {
+        &mut self.factors
+    }
+
+    /// Factorizes the matrix in [`Lu::matrix_mut`] in place.
+    pub(crate) fn factorize(&mut self) -> Result<(), Singular> {
+        let n = self.n;
+        let a = &mut self.factors;
+        for k in 0..n {
+            let mut pivot_row = k;
+            let mut largest = a[k * n + k].abs();
+            for i in k + 1..n {
+                let v = a[i * n + k].abs();
+                if v > largest {
+                    largest = v;
+                    pivot_row = i;
+                }
+            }
+            // A non-finite matrix cannot be factorized either.
+            if largest == 0.0 || !largest.is_finite() {
+                return Err(Singular);
+            }
+            self.pivots[k] = pivot_row;
+            if pivot_row != k {
+                for j in 0..n {
+                    a.swap(k * n + j, pivot_row * n + j);
+                }
+            }
+            let inverse_pivot = 1.0 / a[k * n + k];
+            for i in k + 1..n {
+                let factor = a[i * n + k] * inverse_pivot;
+                a[i * n + k] = factor;
+                if factor != 0.0 {
+                    let (upper, lower) = a.split_at_mut(i * n);
+                    let row_k = &upper[k * n + k + 1..k * n + n];
+                    let row_i = &mut lower[k + 1..n];
+                    for (x, u) in row_i.iter_mut().zip(row_k) {
+                        *x -= factor * u;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Overwrites `b` with `A⁻¹ b` (after a successful [`Lu::factorize`]).
+    pub(crate) fn solve(&self, b: &mut [f64]) {
+        let n = self.n;
+        let a = &self.factors;
+        for k in 0..n {
+            b.swap(k, self.pivots[k]);
+        }
+        for i in 0..n {
+            let row = &a[i * n..i * n + i];
+            let sum: f64 = row.iter().zip(&b[..i]).map(|(l, x)| l * x).sum();
+            b[i] -= sum;
+        }
+        for i in (0..n).rev() {
+            let row = &a[i * n + i + 1..i * n + n];
+            let sum: f64 = row.iter().zip(&b[i + 1..]).map(|(u, x)| u * x).sum();
+            b[i] = (b[i] - sum) / a[i * n + i];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A well-conditioned 4 × 4 system solved in double precision: the
+    /// residual is a few ulps of the entries (size about 10).
+    const RESIDUAL_TOLERANCE: f64 = 1e-13;
+
+    #[test]
+    fn solves_a_system_that_needs_pivoting() {
+        // Zero in the (0, 0) corner: fails without row interchanges.
+        let a = [
+            0.0, 2.0, 1.0, -1.0, //
+            3.0, 1.0, 0.0, 2.0, //
+            1.0, -1.0, 4.0, 0.5, //
+            2.0, 0.0, 1.0, 5.0,
+        ];
+        let b = [1.0, -2.0, 3.0, 0.25];
+        let mut lu = Lu::new(4);
+        lu.matrix_mut().copy_from_slice(&a);
+        lu.factorize().unwrap();
+        let mut x = b;
+        lu.solve(&mut x);
+        for i in 0..4 {
+            let ax: f64 = (0..4).map(|j| a[i * 4 + j] * x[j]).sum();
+            assert!(
+                (ax - b[i]).abs() < RESIDUAL_TOLERANCE,
+                "row {i}: {ax} vs {}",
+                b[i]
+            );
+        }
+    }
+
+    #[test]
+    fn reports_a_singular_matrix() {
+        let mut lu = Lu::new(2);
+        lu.matrix_mut().copy_from_slice(&[1.0, 2.0, 2.0, 4.0]);
+        assert_eq!(lu.factorize(), Err(Singular));
+    }
+}
