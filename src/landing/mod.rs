@@ -17,6 +17,7 @@
 //! | [`start`] | the initial state (§5) |
 //! | [`outputs`] | the outputs (§6) |
 //! | [`metrics`] | the landing metrics held over the run (§6) |
+//! | [`simulation`] | plant, state, inputs and integrator as one value (what the FMU wraps) |
 
 pub mod chain;
 pub mod contact;
@@ -29,6 +30,7 @@ pub mod metrics;
 pub mod outputs;
 pub mod params;
 pub mod plant;
+pub mod simulation;
 pub mod start;
 
 pub use inputs::LandingInputs;
@@ -36,3 +38,4 @@ pub use metrics::LandingMetrics;
 pub use outputs::LandingOutputs;
 pub use params::LandingParams;
 pub use plant::{LandingError, LandingPlant};
+pub use simulation::{LandingSimulation, LandingSnapshot};

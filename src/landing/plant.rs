@@ -36,7 +36,7 @@ use super::metrics::LandingMetrics;
 use super::params::{Engage, LandingParams};
 use crate::model::leg::{rotate_quarter, LegTerms, Section, Side};
 use crate::model::params::ParamError;
-use crate::solver::stiff::StiffSystem;
+use crate::solver::stiff::{AcceptedStep, StiffSystem};
 use nalgebra::Vector2;
 use std::fmt;
 
@@ -48,8 +48,6 @@ pub enum LandingError {
     /// `M(q)` lost positive definiteness at time `t` (a pose far outside
     /// the model, e.g. a leg folded through itself after a crash).
     MassNotPositiveDefinite { time: f64 },
-    /// The integrator refused the `solver.*` tolerances (its message).
-    Tolerances(String),
 }
 
 impl fmt::Display for LandingError {
@@ -59,7 +57,6 @@ impl fmt::Display for LandingError {
             LandingError::MassNotPositiveDefinite { time } => {
                 write!(f, "mass matrix not positive definite at t = {time} s")
             }
-            LandingError::Tolerances(message) => f.write_str(message),
         }
     }
 }
@@ -390,5 +387,10 @@ impl StiffSystem for LandingPlant {
         dy[layout.dissipated()] = e.dissipation;
         dy[layout.input()] = e.input_power;
         Ok(())
+    }
+
+    /// The discrete states after each accepted step: [`LandingPlant::accept`].
+    fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), LandingError> {
+        self.accept(step.t, step.y)
     }
 }

@@ -1,0 +1,360 @@
+//! The landing model integrated (`LandingSimulation`, RODAS4): the
+//! invariants and scenarios of LANDING.md §8.
+
+mod landing_support;
+
+use flexgear::landing::params::{Engage, LandingReference};
+use flexgear::landing::{LandingOutputs, LandingParams, LandingSimulation, LandingSnapshot};
+use flexgear::model::Ramp;
+use landing_support::conservative;
+use std::f64::consts::TAU;
+
+/// Tight solver settings for the conservation checks.
+fn tight(mut p: LandingParams) -> LandingParams {
+    p.solver.relative_tolerance = 1e-9;
+    p.solver.absolute_tolerance = 1e-11;
+    p
+}
+
+/// Runs `sim` to `stop`, handing the outputs every `interval` to `each`.
+fn run(
+    sim: &mut LandingSimulation,
+    stop: f64,
+    interval: f64,
+    mut each: impl FnMut(&LandingOutputs),
+) {
+    let start = sim.time();
+    each(&sim.outputs().unwrap());
+    let n = ((stop - start) / interval).round() as usize;
+    for k in 1..=n {
+        sim.advance_to(start + k as f64 * interval)
+            .expect("integration succeeds");
+        each(&sim.outputs().unwrap());
+    }
+}
+
+/// Energy drift allowed through the bounces, relative to the impact's
+/// kinetic energy (~2.6 J): the integrator's relative tolerance 1e-9 summed
+/// over ~1000 steps between samples, with a margin (measured: 3e-9).
+const BOUNCE_ENERGY_DRIFT: f64 = 1e-6;
+
+#[test]
+fn energy_is_conserved_through_repeated_bounces_without_dissipation() {
+    let mut sim = LandingSimulation::new(tight(conservative()), 0.0).unwrap();
+    let (mut first, mut worst, mut touchdowns, mut was_down) = (None, 0.0f64, 0, false);
+    let impact = 0.5 * sim.plant().total_mass * 0.5f64.powi(2);
+    run(&mut sim, 1.0, 1e-3, |o| {
+        let e0 = *first.get_or_insert(o.energy_total);
+        worst = worst.max((o.energy_total - e0).abs() / impact);
+        let down = o.feet.iter().any(|f| f.in_contact);
+        touchdowns += usize::from(down && !was_down);
+        was_down = down;
+    });
+    println!(
+        "bounces: {touchdowns} touchdowns in 1 s, energy drift {worst:.2e} of the impact energy"
+    );
+    assert!(touchdowns >= 2, "{touchdowns} touchdowns");
+    assert!(worst < BOUNCE_ENERGY_DRIFT, "{worst:e}");
+}
+
+/// Momentum drift allowed in free flight, relative to the momenta's scale
+/// (plus 1): the integrator's tolerance 1e-9 (the momenta are linear
+/// invariants, which Rosenbrock methods keep to rounding; measured 1e-12).
+const MOMENTUM_DRIFT: f64 = 1e-9;
+
+#[test]
+fn momentum_and_angular_momentum_are_conserved_in_free_flight() {
+    let mut p = tight(conservative());
+    p.gravity = 0.0;
+    p.init.clearance = 10.0;
+    p.init.lateral_velocity = 0.7;
+    p.init.roll_rate = 1.5;
+    // The loop on, engaged at the start, tracking a 2 Hz roll: internal
+    // torques between fuselage and legs that must not change the momenta.
+    p.activation.enabled = true;
+    p.activation.engage = Engage::AtStart;
+    p.reference.source = LandingReference::Sinusoid;
+    p.reference.amplitude = 0.2;
+    p.reference.frequency = 2.0;
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    let mut first: Option<[f64; 3]> = None;
+    let (mut worst, mut largest_torque) = (0.0f64, 0.0f64);
+    run(&mut sim, 1.0, 1e-2, |o| {
+        let now = [o.momentum_x, o.momentum_y, o.angular_momentum];
+        let start = *first.get_or_insert(now);
+        for (a, b) in now.iter().zip(start) {
+            worst = worst.max((a - b).abs() / (1.0 + b.abs()));
+        }
+        largest_torque = largest_torque.max(o.control_torque.abs());
+        assert!(o.feet.iter().all(|f| !f.in_contact));
+    });
+    println!(
+        "free flight: momentum drift {worst:.2e}, control torque up to {largest_torque:.1} N·m"
+    );
+    assert!(largest_torque > 1.0, "the loop did nothing");
+    assert!(worst < MOMENTUM_DRIFT, "{worst:e}");
+}
+
+/// `E(t) - E(0) - (energy.input - energy.dissipated)` allowed, relative to
+/// the energy dissipated in the landing: the default solver tolerance
+/// (rtol 1e-6; measured 2e-10).
+const BALANCE_TOL: f64 = 1e-6;
+
+/// Samples of the default landing, 1 ms apart for `stop` seconds.
+fn default_landing(stop: f64) -> Vec<LandingOutputs> {
+    let mut sim = LandingSimulation::new(LandingParams::default(), 0.0).unwrap();
+    let mut out = Vec::new();
+    run(&mut sim, stop, 1e-3, |o| out.push(*o));
+    out
+}
+
+#[test]
+fn energy_balance_holds_with_dissipation() {
+    let out = default_landing(1.0);
+    let e0 = out[0].energy_total;
+    let dissipated = out.last().unwrap().energy_dissipated;
+    let worst = out
+        .iter()
+        .map(|o| (o.energy_total - e0 - (o.energy_input - o.energy_dissipated)).abs())
+        .fold(0.0, f64::max);
+    println!("default landing: {dissipated:.3} J dissipated in 1 s, balance error {worst:.2e} J");
+    assert!(dissipated > 1.0);
+    assert!(worst < BALANCE_TOL * dissipated, "{worst:e} J");
+}
+
+/// The peak foot force of the prototype's default landing \[N\], and how
+/// far ours may be from it: the two models share the equations but not
+/// the integrator nor the sampling of the peak.
+const PROTOTYPE_PEAK_FORCE: f64 = 430.0;
+const PEAK_FORCE_BAND: f64 = 0.1;
+
+#[test]
+fn default_landing_keeps_clear_below_yield_near_prototype_force() {
+    let out = default_landing(1.5);
+    let lowest = out
+        .iter()
+        .map(|o| o.deck_clearance)
+        .fold(f64::INFINITY, f64::min);
+    let stress = out
+        .iter()
+        .flat_map(|o| o.legs.map(|l| l.stress_ratio))
+        .fold(0.0, f64::max);
+    let peak = out
+        .iter()
+        .flat_map(|o| o.feet.map(|f| f.normal_force))
+        .fold(0.0, f64::max);
+    let both = out
+        .iter()
+        .map(|o| o.feet.iter().map(|f| f.normal_force).sum::<f64>())
+        .fold(0.0, f64::max);
+    let weight = out
+        .last()
+        .unwrap()
+        .feet
+        .iter()
+        .map(|f| f.normal_force)
+        .sum::<f64>();
+    println!(
+        "default landing: lowest clearance {:.1} mm, stress ratio {stress:.3}, peak foot force {peak:.1} N, both feet {:.2} × the weight at rest ({weight:.1} N)",
+        1e3 * lowest,
+        both / weight
+    );
+    assert!(lowest > 0.0);
+    assert!(stress < 0.5, "{stress}");
+    assert!(
+        (peak / PROTOTYPE_PEAK_FORCE - 1.0).abs() < PEAK_FORCE_BAND,
+        "{peak} N"
+    );
+}
+
+/// serde_json parses floats to within an ulp (without its
+/// `float_roundtrip` feature); that ulp changes the step-size controller's
+/// choices, so a state through JSON continues to within the solver's
+/// tolerance (rtol 1e-6), not bit for bit: ten times that.
+const JSON_ROUNDTRIP_TOL: f64 = 1e-5;
+
+#[test]
+fn snapshot_continues_bit_for_bit() {
+    let mut p = LandingParams::default();
+    p.init.roll = 0.05;
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    sim.inputs_mut().deck_roll = Ramp {
+        value: 0.01,
+        slope: 0.02,
+        origin: 0.0,
+    };
+    sim.advance_to(0.1).unwrap();
+    let json = serde_json::to_string(&sim.snapshot()).unwrap();
+    let parsed: LandingSnapshot = serde_json::from_str(&json).unwrap();
+    let mut through_json = LandingSimulation::from_snapshot(parsed).unwrap();
+    let mut restored = LandingSimulation::from_snapshot(sim.snapshot()).unwrap();
+    let mut cloned = sim.clone();
+    for s in [&mut sim, &mut restored, &mut cloned, &mut through_json] {
+        s.advance_to(0.2).unwrap();
+    }
+    assert_eq!(restored.snapshot(), sim.snapshot());
+    assert_eq!(cloned.snapshot(), sim.snapshot());
+    for (a, b) in through_json.state().iter().zip(sim.state()) {
+        assert!(
+            (a - b).abs() <= JSON_ROUNDTRIP_TOL * (1.0 + b.abs()),
+            "{a} vs {b}"
+        );
+    }
+    assert!(sim.metrics().touched_down());
+}
+
+#[test]
+fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
+    let mut p = LandingParams::default();
+    p.init.roll = 0.1;
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    let mut before = Vec::new();
+    while !sim.metrics().touched_down() {
+        let t = sim.time() + 1e-3;
+        sim.advance_to(t).unwrap();
+        before.push(sim.outputs().unwrap());
+    }
+    let touchdown = sim.metrics().touchdown_time;
+    assert_eq!(sim.engaged_at(), Some(touchdown));
+    assert!(before[..before.len() - 1]
+        .iter()
+        .all(|o| o.control_torque == 0.0 && o.control_error.abs() > 0.05));
+    // Half-way up the ramp the command is half the law's value (the law
+    // itself is the shared `model::controller::control`).
+    sim.advance_to(touchdown + p.activation.ramp_time / 2.0)
+        .unwrap();
+    let o = sim.outputs().unwrap();
+    assert!(o.control_torque.abs() > 0.0);
+    p.activation.engage = Engage::AtStart;
+    let at_start = LandingSimulation::new(p, 0.3).unwrap();
+    assert_eq!(at_start.engaged_at(), Some(0.3));
+}
+
+/// The passive gear (no loop) set down on a deck held at roll `φ`, with
+/// static and Coulomb friction `μ`: how far the contact points' midpoint
+/// moves along the deck from 0.5 s (the landing settled: under load the
+/// legs flatten and the feet slide outward, which moves both feet) to
+/// 1.5 s, and `landing.maxSpread`.
+fn slide_on_held_deck(roll: f64, mu: (f64, f64)) -> (f64, f64, bool) {
+    let mut p = LandingParams::default();
+    p.activation.enabled = false;
+    p.friction.static_coefficient = mu.0;
+    p.friction.coulomb = mu.1;
+    p.init.roll = roll;
+    p.init.clearance = 1e-3;
+    p.init.sink_rate = 0.0;
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    sim.inputs_mut().deck_roll = Ramp {
+        value: roll,
+        ..Ramp::default()
+    };
+    sim.reinitialize().unwrap();
+    let midpoint =
+        |o: &LandingOutputs| (o.feet[0].deck_coordinate + o.feet[1].deck_coordinate) / 2.0;
+    sim.advance_to(0.5).unwrap();
+    let settled = midpoint(&sim.outputs().unwrap());
+    sim.advance_to(1.5).unwrap();
+    let m = *sim.metrics();
+    (
+        (midpoint(&sim.outputs().unwrap()) - settled).abs(),
+        m.max_spread,
+        m.tipped_over,
+    )
+}
+
+/// A sticking gear's contact points still creep while the landing's
+/// rocking dies out (the passive 7.6 Hz rocking mode decays at 0.39 1/s,
+/// `landing::gains`), by about 0.3 mm in this second; a sliding one moves
+/// metres \[m\].
+const STUCK: f64 = 1e-3;
+/// A sliding gear moves at least this far in the second \[m\] (down a
+/// slope of tan φ = 0.55 with μ_c = 0.25 it accelerates at about 2.5 m/s²).
+const SLID: f64 = 0.5;
+
+#[test]
+fn passive_gear_stays_on_gentle_slope_and_slides_on_steep_one() {
+    for (roll, mu, stays) in [
+        (0.2, (0.7, 0.6), true),
+        (0.3, (0.7, 0.6), true),
+        (0.75, (0.7, 0.6), false),
+        (0.5, (0.3, 0.25), false),
+    ] {
+        let (slide, spread, tipped) = slide_on_held_deck(roll, mu);
+        println!(
+            "deck roll {roll} (tan {:.2}), mu_s {}: slide from 0.5 to 1.5 s {:.3} mm, feet spread by up to {:.1} mm",
+            f64::tan(roll),
+            mu.0,
+            1e3 * slide,
+            1e3 * spread
+        );
+        assert!(!tipped);
+        if stays {
+            assert!(slide < STUCK, "slid {slide} m");
+        } else {
+            assert!(slide > SLID, "slid only {slide} m");
+        }
+    }
+}
+
+/// ±5° deck roll at 0.1 Hz about the landing spot, the gear standing on
+/// it: the largest |θ| over the last 10 s of 12 s (after the start
+/// transient), over the amplitude; and the largest stress ratio.
+fn rolling_deck(enabled: bool) -> (f64, f64) {
+    let amplitude = 5f64.to_radians();
+    let omega = TAU * 0.1;
+    let mut p = LandingParams::default();
+    p.activation.enabled = enabled;
+    p.init.clearance = 1e-3;
+    p.init.sink_rate = 0.0;
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    let (mut worst, mut stress) = (0.0f64, 0.0f64);
+    let step = 1e-2;
+    for k in 0..1200 {
+        let t = k as f64 * step;
+        let (s, c) = (omega * t).sin_cos();
+        let i = sim.inputs_mut();
+        let a = amplitude;
+        i.deck_roll = Ramp {
+            value: a * s,
+            slope: a * omega * c,
+            origin: t,
+        };
+        i.deck_roll_rate = Ramp {
+            value: a * omega * c,
+            slope: -a * omega.powi(2) * s,
+            origin: t,
+        };
+        i.deck_roll_acceleration = Ramp {
+            value: -a * omega.powi(2) * s,
+            slope: -a * omega.powi(3) * c,
+            origin: t,
+        };
+        sim.advance_to(t + step).unwrap();
+        let o = sim.outputs().unwrap();
+        if t >= 2.0 {
+            worst = worst.max(o.roll.abs());
+        }
+        stress = stress.max(o.legs.iter().map(|l| l.stress_ratio).fold(0.0, f64::max));
+    }
+    (worst / amplitude, stress)
+}
+
+/// LANDING.md §4: the active gear levels to within 20 % of the deck roll.
+const LEVELLED: f64 = 0.2;
+/// The passive gear follows the deck: its roll reaches at least this
+/// fraction of the deck's (the legs' compliance lets it lag a little).
+const FOLLOWS: f64 = 0.8;
+
+#[test]
+fn active_gear_levels_on_rolling_deck_where_passive_follows() {
+    let (active, active_stress) = rolling_deck(true);
+    let (passive, passive_stress) = rolling_deck(false);
+    println!(
+        "rolling deck ±5° at 0.1 Hz: roll {:.1} % of the deck's with the loop (stress ratio {active_stress:.3}), {:.1} % passive (stress {passive_stress:.3})",
+        100.0 * active,
+        100.0 * passive
+    );
+    assert!(active < LEVELLED, "{active}");
+    assert!(passive > FOLLOWS, "{passive}");
+    assert!(active_stress < 1.0);
+}
