@@ -14,9 +14,13 @@
 //!   and the derived outputs (docs/MODEL.md §1-§8);
 //! - [`solver`]: the exponential integrator that advances it;
 //! - [`simulation`]: both together as one plain value, what the FMU wraps;
-//! - [`design`]: the paper's design calculations (docs/DESIGN.md).
+//! - [`design`]: the paper's design calculations (docs/DESIGN.md);
+//! - [`landing`]: the landing model `FlexGearLanding` (docs/LANDING.md): free
+//!   fuselage, PRB chains, deck contact and friction, levelling loop, on the
+//!   stiff integrator of [`solver::stiff`].
 
 pub mod design;
+pub mod landing;
 pub mod model;
 pub mod simulation;
 pub mod solver;
