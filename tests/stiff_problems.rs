@@ -220,6 +220,7 @@ impl StiffSystem for Bouncer {
 /// `μ(v) = μ_c + (μ_s − μ_c) exp(−(v/v_s)²)`. State `(x, v, z)`.
 /// It sticks (`z` loads up, the foot creeps at nanometres), breaks away at
 /// about `μ_s F_n`, slides, and sticks again: stick-slip.
+#[derive(Clone, Copy, Debug)]
 pub struct StickSlip {
     pub mass: f64,
     pub normal_force: f64,
@@ -370,5 +371,144 @@ impl StiffSystem for StiffLinear {
     ) -> Result<bool, Infallible> {
         dfdt.fill(0.0);
         Ok(true)
+    }
+}
+
+/// A landing in miniature, for step counts and the no-stall check on the
+/// real mix of switching: a 20 kg body (point mass, no roll) on two splayed
+/// legs, each foot (0.05 kg) joined to the body by a leg spring that is
+/// stiff along the leg (10⁶ N/m, 4500 rad/s on the foot, standing in for the
+/// chain's fast modes) and compliant across it (the clamped leg's
+/// `3EI/l³` = 1710 N/m, 185 rad/s on the foot, about the legs' first
+/// mode), with stiffness-proportional damping of ζ = 0.02 at 185 rad/s; the
+/// feet hit the deck `y = 0` with `LANDING.md` §3's penalty contact and
+/// LuGre friction at the §7 defaults. State `(X, Y, x_R, y_R, x_L, y_L)`,
+/// their rates, `(z_R, z_L)`: n = 14. Dropped at 0.5 m/s with 5 cm
+/// clearance; it bounces, the feet spread and stick, and it settles.
+#[derive(Clone, Copy, Debug)]
+pub struct Lander {
+    pub body_mass: f64,
+    pub foot_mass: f64,
+    pub axial_stiffness: f64,
+    pub bending_stiffness: f64,
+    /// `c = β k` for both leg springs \[s\].
+    pub beta: f64,
+    pub contact_stiffness: f64,
+    pub contact_damping: f64,
+    pub transition_depth: f64,
+    pub foot_radius: f64,
+    pub friction: StickSlip,
+}
+
+impl Lander {
+    pub const DEFAULT: Lander = Lander {
+        body_mass: 20.0,
+        foot_mass: 0.05,
+        axial_stiffness: 1e6,
+        bending_stiffness: 1710.0,
+        beta: 2.0 * 0.02 / 185.0,
+        contact_stiffness: 2e5,
+        contact_damping: 500.0,
+        transition_depth: 1e-3,
+        foot_radius: 0.01,
+        friction: StickSlip::FOOT,
+    };
+
+    /// Half the hip spacing \[m\], leg length \[m\] and splay angle \[rad\].
+    const HIP: f64 = 0.15;
+    const LEG: f64 = 0.4;
+    const SPLAY: f64 = 0.8;
+
+    /// `(hip offset, unit vector along the leg)` of foot `i` (0: right).
+    fn leg(i: usize) -> ([f64; 2], [f64; 2]) {
+        let side = if i == 0 { 1.0 } else { -1.0 };
+        let (s, c) = Self::SPLAY.sin_cos();
+        ([side * Self::HIP, 0.0], [side * s, -c])
+    }
+
+    /// At rest, legs unloaded, the feet `clearance` above the deck, falling
+    /// at `sink_rate`.
+    pub fn initial_state(&self, clearance: f64, sink_rate: f64) -> [f64; 14] {
+        let (_, axis) = Self::leg(0);
+        let body_y = clearance + self.foot_radius - Self::LEG * axis[1];
+        let mut y = [0.0; 14];
+        y[1] = body_y;
+        for i in 0..2 {
+            let (hip, axis) = Self::leg(i);
+            y[2 + 2 * i] = hip[0] + Self::LEG * axis[0];
+            y[3 + 2 * i] = body_y + hip[1] + Self::LEG * axis[1];
+        }
+        for k in 0..3 {
+            y[7 + 2 * k] = -sink_rate;
+        }
+        y
+    }
+
+    /// Normal force of foot `i` \[N\] (`LANDING.md` §3).
+    pub fn normal_force(&self, i: usize, y: &[f64]) -> f64 {
+        let penetration = self.foot_radius - y[3 + 2 * i];
+        if penetration <= 0.0 {
+            return 0.0;
+        }
+        let rate = -y[9 + 2 * i];
+        let ramp = (penetration / self.transition_depth).min(1.0);
+        (self.contact_stiffness * penetration + self.contact_damping * ramp * rate).max(0.0)
+    }
+
+    /// Total weight \[N\].
+    pub fn weight(&self) -> f64 {
+        (self.body_mass + 2.0 * self.foot_mass) * G
+    }
+}
+
+impl StiffSystem for Lander {
+    type Error = Infallible;
+    fn dimension(&self) -> usize {
+        14
+    }
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+        let f = &self.friction;
+        dy[..6].copy_from_slice(&y[6..12]);
+        let mut body_force = [0.0, -self.body_mass * G];
+        for i in 0..2 {
+            let (hip, axis) = Self::leg(i);
+            let normal = [-axis[1], axis[0]];
+            let (p, v) = (2 + 2 * i, 8 + 2 * i);
+            // Deflection and its rate from the unloaded foot position.
+            let u = [
+                y[p] - y[0] - hip[0] - Self::LEG * axis[0],
+                y[p + 1] - y[1] - hip[1] - Self::LEG * axis[1],
+            ];
+            let du = [y[v] - y[6], y[v + 1] - y[7]];
+            let along = |w: [f64; 2], e: [f64; 2]| w[0] * e[0] + w[1] * e[1];
+            let axial = self.axial_stiffness * (along(u, axis) + self.beta * along(du, axis));
+            let bending =
+                self.bending_stiffness * (along(u, normal) + self.beta * along(du, normal));
+            let leg = [
+                -(axial * axis[0] + bending * normal[0]),
+                -(axial * axis[1] + bending * normal[1]),
+            ];
+            let normal_force = self.normal_force(i, y);
+            let slip = y[v];
+            let z = y[12 + i];
+            let zdot = f.bristle_rate(slip, z);
+            let tangential = -normal_force * (f.sigma0 * z + f.sigma1 * zdot);
+            dy[v] = (leg[0] + tangential) / self.foot_mass;
+            dy[v + 1] = (leg[1] + normal_force) / self.foot_mass - G;
+            dy[12 + i] = zdot;
+            body_force[0] -= leg[0];
+            body_force[1] -= leg[1];
+        }
+        dy[6] = body_force[0] / self.body_mass;
+        dy[7] = body_force[1] / self.body_mass;
+        Ok(())
+    }
+
+    /// The bristle deflections stay below `μ_s/σ₀`.
+    fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
+        factors.fill(1.0);
+        let bristle = self.friction.mu_static / self.friction.sigma0;
+        factors[12] = bristle;
+        factors[13] = bristle;
     }
 }

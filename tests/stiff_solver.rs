@@ -8,7 +8,7 @@ mod problems;
 
 use flexgear::solver::stiff::{AcceptedStep, InvalidTolerances, Rodas4, StepMemory, StiffSystem};
 use flexgear::solver::{SolverError, Tolerances};
-use problems::{Bouncer, ProtheroRobinson, Smooth, StickSlip, StiffLinear, TwoMass};
+use problems::{Bouncer, Lander, ProtheroRobinson, Smooth, StickSlip, StiffLinear, TwoMass};
 use std::convert::Infallible;
 
 fn tolerances(tolerance: f64) -> Tolerances {
@@ -411,6 +411,58 @@ fn lugre_block_sticks_and_slips_without_stalling() {
                 "tolerance {tolerance:e}: position off by {error:e}"
             );
         }
+    }
+}
+
+// ---------------------------------------------------------------- a landing in miniature
+
+/// Step budgets of the 5-s miniature landing in one advance at 1e-6 and
+/// 1e-8, twice the measured 962 and 3437 accepted steps (most in the first
+/// 2 s: touchdown, bounce, the legs' 185 rad/s vibration dying out).
+const LANDER_MAX_STEPS: [(f64, u64); 2] = [(1e-6, 2000), (1e-8, 7000)];
+/// Rejections as a fraction of accepted steps (touchdown, lift-off and
+/// stick-slip kinks): measured 17 %.
+const LANDER_MAX_REJECTED_FRACTION: f64 = 0.3;
+/// At rest the normal forces carry the weight; the remaining vibration at
+/// 5 s is far below this fraction of it.
+const LANDER_REST_FORCE_FRACTION: f64 = 1e-6;
+/// The landing's accuracy target (the spec's "positions within 1e-6 m of a
+/// tolerance-1e-12 run" at the default tolerance): measured 5e-10 m at
+/// 1e-6 and 3.7e-11 m at 1e-8.
+const LANDER_POSITION_TOLERANCE: f64 = 1e-6;
+
+fn land(tolerance: f64) -> ([f64; 14], Rodas4) {
+    let mut lander = Lander::DEFAULT;
+    let mut rodas = integrator(&lander, tolerance);
+    let (mut t, mut y) = (0.0, lander.initial_state(0.05, 0.5));
+    rodas.advance_to(&mut lander, &mut t, &mut y, 5.0).unwrap();
+    (y, rodas)
+}
+
+#[test]
+fn miniature_landing_touches_down_and_settles_without_stalling() {
+    let lander = Lander::DEFAULT;
+    let (reference, _) = land(1e-12);
+    for (tolerance, budget) in LANDER_MAX_STEPS {
+        let (y, rodas) = land(tolerance);
+        let stats = rodas.stats();
+        assert!(stats.accepted_steps < budget, "{stats:?}");
+        assert!(
+            (stats.rejected_steps as f64)
+                < LANDER_MAX_REJECTED_FRACTION * stats.accepted_steps as f64,
+            "{stats:?}"
+        );
+        let carried = lander.normal_force(0, &y) + lander.normal_force(1, &y);
+        assert!(
+            (carried - lander.weight()).abs() < LANDER_REST_FORCE_FRACTION * lander.weight(),
+            "normal forces {carried} N for a weight of {} N",
+            lander.weight()
+        );
+        let error = max_abs_difference(&y[..6], &reference[..6]);
+        assert!(
+            error < LANDER_POSITION_TOLERANCE,
+            "tolerance {tolerance:e}: positions off by {error:e} m"
+        );
     }
 }
 

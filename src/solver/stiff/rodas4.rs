@@ -245,9 +245,9 @@ impl Rodas4 {
     /// Advances `(t, y)` to exactly `end` with error control.
     ///
     /// The last step lands on `end` (`*t == end` on return), never beyond
-    /// it: a remainder up to `LANDING_STRETCH` = 1.1 steps is taken in one
-    /// step, one of up to two steps is split into two equal halves, so the
-    /// last step is never tiny. The step size is remembered across calls
+    /// it: a remainder up to `LANDING_STRETCH` = 1.1 steps (and at most
+    /// `max_step`) is taken in one step, one of up to two steps is split
+    /// into two equal halves, so the last step is never tiny. The step size is remembered across calls
     /// (a step shortened to land does not shrink the memory).
     ///
     /// Each step: `f`, `∂f/∂y` and `∂f/∂t` at the step's start (from
@@ -322,7 +322,8 @@ impl Rodas4 {
                 self.evaluate_point(system, *t, y)?;
             }
             let remaining = end - *t;
-            let (size, lands) = if remaining <= LANDING_STRETCH * h {
+            let longest = (LANDING_STRETCH * h).min(self.tolerances.max_step);
+            let (size, lands) = if remaining <= longest {
                 (remaining, true)
             } else if remaining < 2.0 * h {
                 (0.5 * remaining, false)
