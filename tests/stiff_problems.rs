@@ -94,6 +94,25 @@ impl TwoMass {
         [amplitude, amplitude * shape, 0.0, 0.0]
     }
 
+    /// Kinetic plus spring energy \[J\].
+    pub fn energy(&self, y: &[f64]) -> f64 {
+        let k = self.stiffness();
+        let spring: f64 = (0..2)
+            .map(|i| (0..2).map(|j| y[i] * k[i][j] * y[j]).sum::<f64>())
+            .sum();
+        0.5 * (self.m1 * y[2] * y[2] + self.m2 * y[3] * y[3] + spring)
+    }
+
+    /// The power the dampers dissipate, `vᵀ C v = β vᵀ K v` \[W\].
+    pub fn dissipation(&self, y: &[f64]) -> f64 {
+        let k = self.stiffness();
+        let v = [y[2], y[3]];
+        self.beta
+            * (0..2)
+                .map(|i| (0..2).map(|j| v[i] * k[i][j] * v[j]).sum::<f64>())
+                .sum::<f64>()
+    }
+
     fn stiffness(&self) -> [[f64; 2]; 2] {
         [[self.k1 + self.k2, -self.k2], [-self.k2, self.k2]]
     }

@@ -231,6 +231,65 @@ fn undamped_stiff_oscillator_follows_its_slow_mode_with_long_steps() {
     }
 }
 
+/// The damped oscillator with the dissipated energy as a fifth state, a
+/// quadrature (as the landing's `energy.dissipated`), declared as such or
+/// not.
+struct WithDissipation {
+    oscillator: TwoMass,
+    declared: bool,
+}
+
+impl StiffSystem for WithDissipation {
+    type Error = Infallible;
+    fn dimension(&self) -> usize {
+        5
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+        self.oscillator.rhs(t, &y[..4], &mut dy[..4])?;
+        dy[4] = self.oscillator.dissipation(y);
+        Ok(())
+    }
+    fn quadrature_states(&self) -> usize {
+        usize::from(self.declared)
+    }
+}
+
+/// Energy balance `E(t) + E_dissipated(t) = E(0)` over 5 s, relative to
+/// `E(0)`: measured 2.7e-9 at 1e-8 (0.27 tolerances); 10 tolerances bound it.
+const ENERGY_BALANCE_FACTOR: f64 = 10.0;
+
+#[test]
+fn quadrature_states_are_integrated_alike_with_fewer_right_hand_sides() {
+    let tolerance = 1e-8;
+    let oscillator = TwoMass::landing_like(TwoMass::BETA);
+    let mut runs = Vec::new();
+    for declared in [false, true] {
+        let mut system = WithDissipation {
+            oscillator,
+            declared,
+        };
+        let mut rodas = integrator(&system, tolerance);
+        let (mut t, mut y) = (0.0, [0.01, 0.012, 0.0, 0.5, 0.0]);
+        let initial = oscillator.energy(&y);
+        rodas.advance_to(&mut system, &mut t, &mut y, 5.0).unwrap();
+        let balance = (oscillator.energy(&y) + y[4] - initial).abs() / initial;
+        assert!(
+            balance < ENERGY_BALANCE_FACTOR * tolerance,
+            "energy balance off by {balance:e}"
+        );
+        runs.push((y, rodas.stats()));
+    }
+    let ((plain, plain_stats), (declared, declared_stats)) = (runs[0], runs[1]);
+    // The skipped column is exactly zero when differenced, so nothing changes…
+    assert_eq!(plain.map(f64::to_bits), declared.map(f64::to_bits));
+    assert_eq!(plain_stats.accepted_steps, declared_stats.accepted_steps);
+    // …but one right-hand side per Jacobian.
+    assert_eq!(
+        plain_stats.rhs_evaluations - declared_stats.rhs_evaluations,
+        declared_stats.finite_difference_jacobians
+    );
+}
+
 // ---------------------------------------------------------------- penalty contact
 
 /// Energy drift relative to the drop energy over 5 bounces in 5 s: measured

@@ -139,6 +139,15 @@ pub trait StiffSystem {
         Ok(false)
     }
 
+    /// How many of the last states are quadratures (default 0): integrals
+    /// such as `energy.input` and `energy.dissipated` that `f` does not
+    /// depend on. Their Jacobian columns are zero, so finite differences
+    /// skip them (one right-hand side each per step); they are still
+    /// integrated and error-controlled like any state.
+    fn quadrature_states(&self) -> usize {
+        0
+    }
+
     /// Writes a factor per component by which the absolute tolerance is
     /// multiplied (default 1 for all): for states of very different natural
     /// sizes, such as LuGre bristle deflections (`z` stays below

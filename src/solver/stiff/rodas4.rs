@@ -69,7 +69,8 @@ pub struct StiffStats {
     /// differences): one per accepted step, plus one per advance.
     pub jacobian_evaluations: u64,
     /// Jacobians formed by finite differences (counted in
-    /// `jacobian_evaluations` too; each costs `n` right-hand sides).
+    /// `jacobian_evaluations` too; each costs `n` right-hand sides, less the
+    /// [`StiffSystem::quadrature_states`]).
     pub finite_difference_jacobians: u64,
     /// LU factorizations of `I/(hγ) − J`: one per step attempt.
     pub lu_factorizations: u64,
@@ -453,10 +454,16 @@ impl Rodas4 {
             // perturbation √ε balances truncation and rounding errors for a
             // component of its own size, and below the size at which the
             // error control counts a component as zero it stops shrinking.
+            // Columns of quadrature states are zero: nothing depends on them.
             stats.finite_difference_jacobians += 1;
             let root_eps = f64::EPSILON.sqrt();
+            let quadratures = system.quadrature_states().min(n);
+            let differenced = n - quadratures;
+            for row in work.jacobian.chunks_exact_mut(n) {
+                row[differenced..].fill(0.0);
+            }
             work.argument.copy_from_slice(y);
-            for (j, &yj) in y.iter().enumerate() {
+            for (j, &yj) in y[..differenced].iter().enumerate() {
                 let typical = (work.absolute[j] / self.tolerances.relative).min(1.0);
                 work.argument[j] = yj + root_eps * yj.abs().max(typical);
                 let delta = work.argument[j] - yj;
