@@ -23,11 +23,14 @@
 //!   `3/ω` as an explicit method would; the step follows the accuracy of
 //!   the slow motion.
 //! - Stiffly accurate (the solution is the last stage's argument plus a
-//!   last correction, all at `t₀ + h`): no order reduction to speak of on
-//!   very stiff components (Prothero-Robinson with λ = −10⁶ reaches the
-//!   tolerance, see `tests/stiff_solver.rs`), and quasi-static components
-//!   (a sticking foot, a pressed contact spring) are on their slow manifold
-//!   after each step.
+//!   last correction, all at `t₀ + h`): quasi-static components (a sticking
+//!   foot, a pressed contact spring) are on their slow manifold after each
+//!   step, and very stiff ones do not force short steps: Prothero-Robinson
+//!   with λ = −10⁶ reaches the tolerance in 10 to 73 steps over 10 s at
+//!   1e-4 to 1e-8 (`tests/stiff_solver.rs`). At 1e-10 the embedded estimate
+//!   turns pessimistic on it (4400 steps for an actual error of 1.4e-11):
+//!   RODAS4 does not meet the extra conditions of Steinebach's RODASP,
+//!   which a run at such tolerances would favour.
 //! - Linearly implicit: one LU factorization of `I/(hγ) − J` per step and
 //!   six solves, no Newton iteration that could fail to converge at a kink.
 //!   A step across a kink of `f` only has a larger error (`O(h²)`), which
@@ -57,6 +60,35 @@
 //! once, because nalgebra's dynamic LU allocates per factorization) in
 //! `lu.rs`; the stepping, error norm and step-size control in
 //! [`Rodas4::advance_to`].
+//!
+//! # Cost, measured
+//!
+//! A step costs one Jacobian, one LU of an `n × n` matrix, six solves and
+//! six right-hand sides (the start and five stages; a rejection redoes the
+//! LU and five); a finite-difference Jacobian adds `n` right-hand sides,
+//! less the [`StiffSystem::quadrature_states`], and a finite-difference
+//! `∂f/∂t` one more. For the landing's `n` = 22 to 90 the difference
+//! Jacobian is most of the right-hand sides, so a plant that supplies
+//! [`StiffSystem::jacobian`] (even partly analytic: `∂q̇/∂v = I`, and the
+//! velocity columns of `M(q)⁻¹ Q` reuse the factorization of `M(q)`) saves
+//! most of the work.
+//!
+//! `cargo bench --bench stiff` (release build, one core of the development
+//! machine; best of five runs), integrating to the end in one advance:
+//!
+//! | problem (span) | tolerance | accepted | rejected | CPU |
+//! |---|---|---|---|---|
+//! | bouncing foot, undamped 2000 rad/s contact (5 s, 6 bounces), n = 2 | 1e-4 / 1e-6 / 1e-8 / 1e-10 | 218 / 353 / 721 / 1741 | 109 / 117 / 157 / 174 | 0.13 / 0.19 / 0.37 / 0.76 ms |
+//! | LuGre stick-slip foot (5 s, 26 cycles), n = 3 | same | 1115 / 2822 / 8709 / 28321 | 330 / 444 / 515 / 494 | 0.78 / 1.9 / 5.1 / 16 ms |
+//! | miniature landing (`tests/stiff_problems.rs`: 20 kg on two splayed legs, contact, LuGre; 5 s), n = 14 | same | 276 / 962 / 3437 / 13070 | 82 / 160 / 243 / 459 | 0.96 / 3.1 / 11 / 39 ms |
+//! | the same in 1-ms advances | same | 5056 / 5385 / 7342 / 16268 | 19 / 73 / 160 / 351 | 15 / 16 / 22 / 48 ms |
+//!
+//! The miniature landing's positions at 1e-6 are within 5e-10 m of a run at
+//! 1e-12 (`tests/stiff_solver.rs`). Per step on dense stiff linear systems
+//! (eigenvalues −1 to −10⁴, cheap right-hand side, so this is the
+//! integrator's own cost: LU, solves, stages): 5.0 / 26 / 114 µs for
+//! n = 22 / 50 / 90 with the analytic Jacobian, 8.1 / 64 / 387 µs with
+//! finite differences.
 //!
 //! # Use
 //!
