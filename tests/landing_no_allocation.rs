@@ -6,10 +6,9 @@ use flexgear::landing::params::ChainKind;
 use flexgear::landing::{LandingParams, LandingPlant};
 use flexgear::solver::stiff::StiffSystem;
 
-#[path = "common/counting_allocator.rs"]
-mod counting_allocator;
+use fmi2_testing::counting_allocator::allocations;
 
-use counting_allocator::allocations;
+fmi2_testing::install_counting_allocator!();
 
 #[test]
 fn rhs_and_outputs_allocate_nothing() {

@@ -3,12 +3,9 @@
 //! contact, LuGre stick-slip, and the advance API (exact end times,
 //! step-size memory, errors).
 
-#[path = "stiff_problems.rs"]
-mod problems;
-
+use super::problems::{Bouncer, Lander, ProtheroRobinson, Smooth, StickSlip, StiffLinear, TwoMass};
 use flexgear::solver::stiff::{AcceptedStep, InvalidTolerances, Rodas4, StepMemory, StiffSystem};
 use flexgear::solver::{SolverError, Tolerances};
-use problems::{Bouncer, Lander, ProtheroRobinson, Smooth, StickSlip, StiffLinear, TwoMass};
 use std::convert::Infallible;
 
 fn tolerances(tolerance: f64) -> Tolerances {

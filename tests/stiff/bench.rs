@@ -7,25 +7,17 @@
 //! ```text
 //! cargo bench --bench stiff
 //! ```
+//!
+//! It lives beside the test problems it measures (`tests/stiff/`), as the
+//! root of its own target (see the root `Cargo.toml`).
 
-#[path = "../tests/stiff_problems.rs"]
 mod problems;
 
 use flexgear::solver::stiff::{Rodas4, StiffStats, StiffSystem};
 use flexgear::solver::Tolerances;
+use fmi2_testing::cpu_time::cpu_seconds;
 use problems::{Bouncer, Lander, StickSlip, StiffLinear};
 use std::hint::black_box;
-
-/// CPU time of this process [s] (`CLOCK_PROCESS_CPUTIME_ID`).
-fn cpu_seconds() -> f64 {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: `ts` is a valid, writable timespec.
-    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
-    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
-}
 
 /// Repeats per figure; the smallest CPU time is reported (the least
 /// disturbed run on a shared machine).

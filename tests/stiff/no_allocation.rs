@@ -3,15 +3,10 @@
 //! exercise every path (finite-difference and analytic Jacobians,
 //! rejections at kinks, the accepted-step hook, many short advances).
 
-#[path = "common/counting_allocator.rs"]
-mod counting_allocator;
-#[path = "stiff_problems.rs"]
-mod problems;
-
-use counting_allocator::allocations;
+use super::problems::{Bouncer, StickSlip, StiffLinear};
 use flexgear::solver::stiff::{Rodas4, StiffSystem};
 use flexgear::solver::Tolerances;
-use problems::{Bouncer, StickSlip, StiffLinear};
+use fmi2_testing::counting_allocator::allocations;
 
 fn integrator<S: StiffSystem>(system: &S) -> Rodas4 {
     let tolerances = Tolerances {

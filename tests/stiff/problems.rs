@@ -1,5 +1,5 @@
 //! Test problems of the stiff integrator, shared by its tests and its bench
-//! (`#[path]`-included there): systems with closed-form solutions, and the
+//! (modules of this test binary): systems with closed-form solutions, and the
 //! landing model's two hard ingredients in one degree of freedom each,
 //! penalty contact and LuGre friction.
 // Each including binary uses only some of the problems.
