@@ -292,3 +292,88 @@ fn momentum_rates_equal_external_forces_in_free_flight() {
         }
     }
 }
+
+/// Placement of the start pose \[m\]: rounding of positions of ~1 m.
+const PLACEMENT_TOL: f64 = 1e-12;
+
+#[test]
+fn start_puts_the_lower_foot_at_the_clearance_on_a_rolled_offset_deck() {
+    let mut p = LandingParams::default();
+    p.init.roll = 0.2;
+    p.init.offset = 0.3;
+    p.init.clearance = 0.04;
+    p.init.lateral_velocity = 0.4;
+    p.init.sink_rate = 0.6;
+    p.init.roll_rate = -0.3;
+    let mut plant = LandingPlant::new(&p).unwrap();
+    let constant = |value| Ramp {
+        value,
+        ..Ramp::default()
+    };
+    plant.inputs.deck_x = constant(1.0);
+    plant.inputs.deck_y = constant(-0.5);
+    plant.inputs.deck_roll = constant(-0.1);
+    let y = plant.initial_state(0.0);
+    let out = plant.outputs(0.0, &y).unwrap();
+    let (tangent, normal) = ((-0.1f64).cos(), (-0.1f64).sin());
+    let (tangent, normal) = ([tangent, normal], [-normal, tangent]);
+    let gaps = out.feet.map(|f| {
+        (f.position_x - 1.0) * normal[0] + (f.position_y + 0.5) * normal[1] - p.foot.radius
+    });
+    let lowest = gaps[0].min(gaps[1]);
+    assert!((lowest - 0.04).abs() < PLACEMENT_TOL, "gaps {gaps:?}");
+    let along = (y[X] - 1.0) * tangent[0] + (y[Y] + 0.5) * tangent[1];
+    assert!((along - 0.3).abs() < PLACEMENT_TOL);
+    let layout = plant.layout;
+    assert_eq!(y[ROLL], 0.2);
+    assert!(y[FUSELAGE_COORDINATES..layout.coordinates]
+        .iter()
+        .all(|&a| a == 0.0));
+    let rates = &y[layout.qd()];
+    assert_eq!([rates[X], rates[Y], rates[ROLL]], [0.4, -0.6, -0.3]);
+    assert!(rates[FUSELAGE_COORDINATES..].iter().all(|&r| r == 0.0));
+    assert!(y[layout.bristle(0)..].iter().all(|&v| v == 0.0));
+}
+
+#[test]
+fn reference_sources_give_level_sinusoid_deck_and_input() {
+    use flexgear::landing::params::LandingReference::*;
+    let t = 0.7;
+    for source in [Level, Sinusoid, Deck, Input] {
+        let mut p = LandingParams::default();
+        p.reference.source = source;
+        p.reference.amplitude = 0.1;
+        p.reference.frequency = 0.5;
+        let mut plant = LandingPlant::new(&p).unwrap();
+        let i = &mut plant.inputs;
+        let ramp = |value, slope| Ramp {
+            value,
+            slope,
+            origin: 0.5,
+        };
+        i.deck_roll = ramp(0.01, 0.1);
+        i.deck_roll_rate = ramp(0.1, 0.2);
+        i.deck_roll_acceleration = ramp(0.2, 0.0);
+        i.reference_roll = ramp(-0.02, 0.3);
+        i.reference_roll_rate = ramp(0.3, -1.0);
+        i.reference_roll_acceleration = ramp(-1.0, 0.0);
+        let y = plant.initial_state(t);
+        plant.evaluate(t, &y).unwrap();
+        let d = plant.evaluation().levelling.desired;
+        let w = std::f64::consts::TAU * 0.5;
+        let expected = match source {
+            Level => [0.0; 3],
+            Sinusoid => [
+                0.1 * (w * t).sin(),
+                0.1 * w * (w * t).cos(),
+                -0.1 * w * w * (w * t).sin(),
+            ],
+            Deck => [0.01 + 0.1 * 0.2, 0.1 + 0.2 * 0.2, 0.2],
+            Input => [-0.02 + 0.3 * 0.2, 0.3 - 1.0 * 0.2, -1.0],
+        };
+        let got = [d.roll, d.rate, d.acceleration];
+        for (g, e) in got.iter().zip(expected) {
+            assert!((g - e).abs() < 1e-15, "{source:?}: {got:?} vs {expected:?}");
+        }
+    }
+}

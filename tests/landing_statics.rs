@@ -273,5 +273,17 @@ fn normal_forces_carry_the_weight_at_rest_on_a_level_deck() {
         );
         assert!((carried - plant.weight()).abs() < WEIGHT_TOL, "{carried}");
         assert!(out.feet.iter().all(|f| f.friction_force == 0.0));
+        // The gear holds up the fuselage and its stubs, and nothing else.
+        let rigid = params.fuselage.mass + 2.0 * plant.chain.stub_mass;
+        let gear = [
+            out.gear_force_x,
+            out.gear_force_y - rigid * params.gravity,
+            out.gear_torque,
+        ];
+        assert!(gear.iter().all(|g| g.abs() < WEIGHT_TOL), "gear {gear:?}");
+        // Level deck, symmetric gear: the centre of mass is midway between
+        // the contact points.
+        let half_span = (out.feet[0].deck_coordinate - out.feet[1].deck_coordinate) / 2.0;
+        assert!((out.stability_margin - half_span).abs() < 1e-12);
     }
 }

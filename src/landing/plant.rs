@@ -222,11 +222,6 @@ impl LandingPlant {
         &self.evaluation
     }
 
-    /// `q̈` of the last [`LandingPlant::evaluate`].
-    pub fn accelerations(&self) -> &[f64] {
-        &self.dynamics.generalized
-    }
-
     /// Moves the bodies to `q`, `q̇` of `y` with `q̈ = 0` (their
     /// accelerations are then the velocity-product terms `J̇ q̇`).
     pub fn update_kinematics(&mut self, y: &[f64]) {

@@ -13,8 +13,9 @@
 use super::inputs::LandingInputs;
 use super::metrics::LandingMetrics;
 use super::outputs::LandingOutputs;
-use super::params::{Engage, LandingParams};
+use super::params::{Engage, LandingParams, ReferenceParams};
 use super::plant::{LandingError, LandingPlant};
+use crate::model::params::{ControllerParams, ParamError, SolverParams};
 use crate::solver::stiff::{Rodas4, StepMemory, StiffSystem};
 use crate::solver::{SolverError, Tolerances};
 use serde::{Deserialize, Serialize};
@@ -44,17 +45,22 @@ pub struct LandingSimulation {
     integrator: Rodas4,
 }
 
-/// The integrator for `plant`'s dimension and `solver.*` tolerances.
-fn integrator(plant: &LandingPlant) -> Rodas4 {
-    let solver = &plant.params.solver;
-    let tolerances = Tolerances {
+/// The integrator's settings from `solver.*`.
+fn tolerances(solver: &SolverParams) -> Tolerances {
+    Tolerances {
         relative: solver.relative_tolerance,
         absolute: solver.absolute_tolerance,
         max_step: solver.max_step,
-    };
-    // `LandingParams::validate` (in `LandingPlant::new`) already refused
-    // every tolerance RODAS4 refuses (it requires them positive and finite).
-    Rodas4::new(plant.dimension(), tolerances).expect("solver.* validated with the plant")
+    }
+}
+
+/// `SolverParams::validate` already refused every tolerance RODAS4
+/// refuses (it requires them positive and finite).
+const VALIDATED: &str = "solver.* validated before";
+
+/// The integrator for `plant`'s dimension and `solver.*` tolerances.
+fn integrator(plant: &LandingPlant) -> Rodas4 {
+    Rodas4::new(plant.dimension(), tolerances(&plant.params.solver)).expect(VALIDATED)
 }
 
 impl LandingSimulation {
@@ -161,6 +167,40 @@ impl LandingSimulation {
     /// Integrator work so far.
     pub fn integrator(&self) -> &Rodas4 {
         &self.integrator
+    }
+
+    /// New controller gains (tunable between advances).
+    pub fn set_controller(&mut self, gains: ControllerParams) -> Result<(), ParamError> {
+        gains.validate()?;
+        self.plant.params.controller = gains;
+        self.plant.controller.gains = gains;
+        Ok(())
+    }
+
+    /// New sinusoid amplitude and frequency (tunable); the source itself is
+    /// fixed after the start.
+    pub fn set_reference(&mut self, amplitude: f64, frequency: f64) -> Result<(), ParamError> {
+        let reference = ReferenceParams {
+            amplitude,
+            frequency,
+            ..self.plant.params.reference
+        };
+        let mut params = self.plant.params;
+        params.reference = reference;
+        params.validate()?;
+        self.plant.params.reference = reference;
+        self.plant.controller.reference = reference;
+        Ok(())
+    }
+
+    /// New integrator settings (tunable); the step-size memory is kept.
+    pub fn set_solver(&mut self, solver: SolverParams) -> Result<(), ParamError> {
+        solver.validate()?;
+        self.integrator
+            .set_tolerances(tolerances(&solver))
+            .expect(VALIDATED);
+        self.plant.params.solver = solver;
+        Ok(())
     }
 
     /// Advances to exactly `end`. On failure the state stays at the last
