@@ -11,6 +11,15 @@ use flexgear::solver::stiff::StiffSystem;
 use landing_support::{uniform, Random};
 use nalgebra::DMatrix;
 
+/// An input `value + slope (t - origin)`.
+fn ramp(value: f64, slope: f64, origin: f64) -> Ramp {
+    Ramp {
+        value,
+        slope,
+        origin,
+    }
+}
+
 /// Random poses per check.
 const SAMPLES: usize = 20;
 
@@ -164,11 +173,7 @@ fn everything_on() -> LandingParams {
 
 fn moving_inputs(plant: &mut LandingPlant) {
     let i = &mut plant.inputs;
-    let ramp = |value, slope| Ramp {
-        value,
-        slope,
-        origin: 0.0,
-    };
+    let ramp = |value, slope| ramp(value, slope, 0.0);
     i.deck_x = ramp(0.02, 0.3);
     i.deck_y = ramp(-0.01, -0.2);
     i.deck_roll = ramp(0.1, 0.05);
@@ -257,10 +262,7 @@ fn momentum_rates_equal_external_forces_in_free_flight() {
             if with_inputs {
                 moving_inputs(&mut plant);
             }
-            plant.inputs.deck_y = Ramp {
-                value: -10.0,
-                ..Ramp::default()
-            };
+            plant.inputs.deck_y = ramp(-10.0, 0.0, 0.0);
             let t = 0.05;
             for _ in 0..SAMPLES {
                 let y = random_state(&plant, &mut rng);
@@ -306,10 +308,7 @@ fn start_puts_the_lower_foot_at_the_clearance_on_a_rolled_offset_deck() {
     p.init.sink_rate = 0.6;
     p.init.roll_rate = -0.3;
     let mut plant = LandingPlant::new(&p).unwrap();
-    let constant = |value| Ramp {
-        value,
-        ..Ramp::default()
-    };
+    let constant = |value| ramp(value, 0.0, 0.0);
     plant.inputs.deck_x = constant(1.0);
     plant.inputs.deck_y = constant(-0.5);
     plant.inputs.deck_roll = constant(-0.1);
@@ -346,11 +345,7 @@ fn reference_sources_give_level_sinusoid_deck_and_input() {
         p.reference.frequency = 0.5;
         let mut plant = LandingPlant::new(&p).unwrap();
         let i = &mut plant.inputs;
-        let ramp = |value, slope| Ramp {
-            value,
-            slope,
-            origin: 0.5,
-        };
+        let ramp = |value, slope| ramp(value, slope, 0.5);
         i.deck_roll = ramp(0.01, 0.1);
         i.deck_roll_rate = ramp(0.1, 0.2);
         i.deck_roll_acceleration = ramp(0.2, 0.0);

@@ -281,10 +281,14 @@ impl Default for LandingParams {
             },
             gravity: 9.81,
             hold_fuselage: false,
+            // Positions to 1 µm, rates to 1 µm/s (the bristles scaled to
+            // their size, `LandingPlant::absolute_tolerance_factors`): the
+            // default landing's figures agree with 1e-8 to four digits at
+            // a third of the work.
             solver: SolverParams {
                 relative_tolerance: 1e-6,
-                absolute_tolerance: 1e-8,
-                max_step: 1e-3,
+                absolute_tolerance: 1e-6,
+                max_step: 1e-2,
             },
         }
     }

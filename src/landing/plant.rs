@@ -384,6 +384,21 @@ impl StiffSystem for LandingPlant {
         Ok(())
     }
 
+    /// The bristle states get `solver.absoluteTolerance` scaled to their
+    /// size: `|z| ≤ μ_s/σ₀` (7e-5 m by default), against positions of the
+    /// order of the leg length `l`, so their factor is `μ_s/(σ₀ l)` (at
+    /// most 1); everything else keeps the tolerance as stated.
+    fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
+        factors.fill(1.0);
+        let f = &self.params.friction;
+        let scale = (f.static_coefficient / (f.sigma0 * self.section.length)).min(1.0);
+        if f.is_on() {
+            for leg in 0..2 {
+                factors[self.layout.bristle(leg)] = scale;
+            }
+        }
+    }
+
     /// The discrete states after each accepted step: [`LandingPlant::accept`].
     fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), LandingError> {
         self.accept(step.t, step.y)
