@@ -6,7 +6,9 @@
 #[path = "stiff_problems.rs"]
 mod problems;
 
-use flexgear::solver::stiff::{AcceptedStep, InvalidTolerances, Rodas4, StepMemory, StiffSystem};
+use flexgear::solver::stiff::{
+    AcceptedStep, InvalidTolerances, PreviousStep, Rodas4, StepMemory, StiffSystem,
+};
 use flexgear::solver::{SolverError, Tolerances};
 use problems::{Bouncer, Lander, ProtheroRobinson, Smooth, StickSlip, StiffLinear, TwoMass};
 use std::convert::Infallible;
@@ -670,6 +672,28 @@ fn a_restored_memory_continues_bit_for_bit() {
     assert_eq!(y2.map(f64::to_bits), y.map(f64::to_bits));
     assert_eq!(restored.stats(), rodas.stats());
     assert_eq!(restored.memory(), rodas.memory());
+}
+
+#[test]
+fn a_corrupted_memory_is_ignored_not_a_hang() {
+    let mut system = Smooth;
+    for step in [f64::NAN, -1.0, 0.0, f64::INFINITY] {
+        let mut rodas = integrator(&system, 1e-8);
+        rodas.restore(StepMemory {
+            next_step: Some(step),
+            previous: Some(PreviousStep {
+                size: step,
+                error: f64::NAN,
+            }),
+            ..StepMemory::default()
+        });
+        let (mut t, mut y) = (0.0, [1.0, 1.0]);
+        rodas.advance_to(&mut system, &mut t, &mut y, 2.0).unwrap();
+        assert!(
+            max_abs_difference(&y, &Smooth::exact(2.0)) < 1e-6,
+            "step {step}"
+        );
+    }
 }
 
 /// `y' = 1` whose right-hand side is NaN beyond `y = 0.5` (a model leaving

@@ -310,9 +310,11 @@ impl Rodas4 {
         }
         self.prepare(system);
         self.evaluate_point(system, *t, y)?;
+        // A remembered step that is not a positive finite number (a
+        // corrupted saved memory) is as good as none.
         let mut h = match self.memory.next_step {
-            Some(h) => h,
-            None => self.first_step(y),
+            Some(h) if h > 0.0 && h.is_finite() => h,
+            _ => self.first_step(y),
         }
         .min(self.tolerances.max_step);
         // The last rejected attempt at the current point: size and error
@@ -605,13 +607,19 @@ impl Rodas4 {
         let error = error.max(MIN_ERROR);
         let standard = SAFETY * error.powf(-1.0 / ERROR_EXPONENT);
         let mut factor = match self.memory.previous {
-            Some(previous) => {
+            // (Only a sane memory: positive finite size and error.)
+            Some(previous)
+                if previous.size > 0.0
+                    && previous.size.is_finite()
+                    && previous.error > 0.0
+                    && previous.error.is_finite() =>
+            {
                 let predictive = standard
                     * (size / previous.size)
                     * (previous.error / error).powf(1.0 / ERROR_EXPONENT);
                 standard.min(predictive)
             }
-            None => standard,
+            _ => standard,
         };
         factor = factor.clamp(MIN_ACCEPTED_FACTOR, MAX_GROWTH);
         if after_rejection {
