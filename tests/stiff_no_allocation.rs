@@ -1,7 +1,8 @@
 //! The stiff integrator allocates nothing while stepping: a counting global
-//! allocator around `advance_to`, `step` and dense output, on problems that
-//! exercise every path (finite-difference and analytic Jacobians,
-//! rejections at kinks, the accepted-step hook, many short advances).
+//! allocator around `advance_to`, `step`, dense output and the crossing
+//! search, on problems that exercise every path (finite-difference and
+//! analytic Jacobians, rejections at kinks, the accepted-step hook, many
+//! short advances).
 
 #[path = "common/counting_allocator.rs"]
 mod counting_allocator;
@@ -12,6 +13,7 @@ use counting_allocator::allocations;
 use flexgear::solver::stiff::{Rodas4, StiffSystem};
 use flexgear::solver::Tolerances;
 use problems::{Bouncer, StickSlip, StiffLinear};
+use std::hint::black_box;
 
 fn integrator<S: StiffSystem>(system: &S) -> Rodas4 {
     let tolerances = Tolerances {
@@ -43,6 +45,8 @@ fn stepping_allocates_nothing() {
                 .unwrap();
             let last = rodas.last_step().unwrap();
             last.interpolate(0.5 * (last.t_start + last.t), &mut out);
+            let mut scratch = [0.0; 2];
+            black_box(last.first_crossing(|y| y[0], &mut scratch));
         }
     });
     assert_eq!(count, 0, "bouncing: {count} allocations");

@@ -869,3 +869,71 @@ fn analytic_and_finite_difference_jacobians_agree() {
         "{difference:e}"
     );
 }
+
+/// First touchdown of the dropped mass, located on the dense output, against
+/// `√(2/g)` \[s\]: free fall is quadratic, which RODAS4 and its cubic
+/// continuous extension reproduce exactly, so only rounding remains
+/// (measured 1.1e-15 s).
+const TOUCHDOWN_TIME_TOLERANCE: f64 = 1e-12;
+/// First lift-off at tolerance 1e-6, against the closed form of the
+/// harmonic contact phase \[s\]: the position error of the solution and its
+/// interpolant (at most about the tolerance, 1e-6 m) over the lift-off speed
+/// 4.4 m/s would be 2e-7 s; measured 3.2e-10 s (the contact is resolved
+/// with short steps); 1e-8 s bounds it.
+const LIFT_OFF_TIME_TOLERANCE: f64 = 1e-8;
+
+/// Records the crossings of `y = 0` (touchdowns and lift-offs).
+struct Crossings {
+    bouncer: Bouncer,
+    times: Vec<f64>,
+    scratch: [f64; 2],
+}
+
+impl StiffSystem for Crossings {
+    type Error = Infallible;
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+        self.bouncer.rhs(t, y, dy)
+    }
+    fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), Infallible> {
+        if let Some(time) = step.first_crossing(|y| y[0], &mut self.scratch) {
+            assert!(time > step.t_start && time <= step.t);
+            self.times.push(time);
+        }
+        Ok(())
+    }
+}
+
+#[test]
+fn touchdowns_and_lift_offs_are_located_between_steps() {
+    let bouncer = Bouncer::FOOT;
+    let mut system = Crossings {
+        bouncer: Bouncer::FOOT,
+        times: Vec::with_capacity(16),
+        scratch: [0.0; 2],
+    };
+    let mut rodas = integrator(&system, 1e-6);
+    let (mut t, mut y) = (0.0, [1.0, 0.0]);
+    rodas.advance_to(&mut system, &mut t, &mut y, 5.0).unwrap();
+    // Six contacts, each entered and left once before 5 s.
+    assert_eq!(system.times.len(), 12, "{:?}", system.times);
+    let g = problems::G;
+    let touchdown = (2.0 / g).sqrt();
+    let error = system.times[0] - touchdown;
+    assert!(
+        error.abs() < TOUCHDOWN_TIME_TOLERANCE,
+        "touchdown off by {error:e} s"
+    );
+    // In contact y'' = −g − ω² y from y = 0, y' = −v₀: y = y_e + A sin(ωτ + φ)
+    // with y_e = −g/ω², back at 0 after τ = (π + 2 atan(g/(ω v₀)))/ω.
+    let omega = bouncer.stiffness_per_mass.sqrt();
+    let impact_speed = g * touchdown;
+    let contact = (std::f64::consts::PI + 2.0 * (g / (omega * impact_speed)).atan()) / omega;
+    let error = system.times[1] - (touchdown + contact);
+    assert!(
+        error.abs() < LIFT_OFF_TIME_TOLERANCE,
+        "lift-off off by {error:e} s"
+    );
+}

@@ -239,4 +239,93 @@ impl<'a> AcceptedStep<'a> {
             *o = (1.0 - s) * y0 + s * (y1 + (1.0 - s) * (a + s * b));
         }
     }
+
+    /// The first time in `(t_start, t]` at which `g(y(time))`, a scalar
+    /// function of the state on the dense output (a contact gap, a slip
+    /// velocity), has left the sign it has at `t_start`: where it is zero
+    /// or of the other sign. `None` if `g(y_start)` is zero (the crossing
+    /// was at the step's start, the previous step's end) or if `g` keeps
+    /// its sign at `s = 1/4, 1/2, 3/4, 1` (a double crossing between two of
+    /// these samples is missed; the step controller keeps steps short where
+    /// the state changes fast). `scratch` (`n` long) holds the interpolated
+    /// states passed to `g`.
+    ///
+    /// The sign change is bracketed at the samples and the bracket narrowed
+    /// by regula falsi with the Illinois modification (M. Dowell and
+    /// P. Jarratt, BIT 11 (1971) 168-174) to the resolution of time
+    /// (`CROSSING_RESOLUTION_ULPS` ulps of `max(|t|, 1 s)`), at most
+    /// `CROSSING_ITERATIONS` = 100 evaluations; the end of the bracket on
+    /// the far side is returned, so `g` has changed sign there.
+    pub fn first_crossing(
+        &self,
+        mut g: impl FnMut(&[f64]) -> f64,
+        scratch: &mut [f64],
+    ) -> Option<f64> {
+        let mut at = |time: f64, scratch: &mut [f64]| {
+            self.interpolate(time, scratch);
+            g(scratch)
+        };
+        let (mut a, mut ga) = (self.t_start, at(self.t_start, scratch));
+        if ga == 0.0 || ga.is_nan() {
+            return None;
+        }
+        let start_side = ga > 0.0;
+        let crossed = |v: f64| (v > 0.0) != start_side || v == 0.0;
+        let h = self.t - self.t_start;
+        let (mut b, mut gb) = (a, ga);
+        let mut bracketed = false;
+        for k in 1..=CROSSING_SAMPLES {
+            b = if k == CROSSING_SAMPLES {
+                self.t
+            } else {
+                self.t_start + h * k as f64 / CROSSING_SAMPLES as f64
+            };
+            gb = at(b, scratch);
+            if crossed(gb) {
+                bracketed = true;
+                break;
+            }
+            (a, ga) = (b, gb);
+        }
+        if !bracketed {
+            return None;
+        }
+        let resolution = CROSSING_RESOLUTION_ULPS * f64::EPSILON * self.t.abs().max(1.0);
+        // Which end moved last (true: b), for the Illinois halving.
+        let mut last_moved_b: Option<bool> = None;
+        for _ in 0..CROSSING_ITERATIONS {
+            if b - a <= resolution || gb == 0.0 {
+                break;
+            }
+            let mut c = b - gb * (b - a) / (gb - ga);
+            if !(c > a && c < b) {
+                c = 0.5 * (a + b);
+            }
+            let gc = at(c, scratch);
+            if crossed(gc) {
+                (b, gb) = (c, gc);
+                if last_moved_b == Some(true) {
+                    ga *= 0.5;
+                }
+                last_moved_b = Some(true);
+            } else {
+                (a, ga) = (c, gc);
+                if last_moved_b == Some(false) {
+                    gb *= 0.5;
+                }
+                last_moved_b = Some(false);
+            }
+        }
+        Some(b)
+    }
 }
+
+/// Samples per step at which [`AcceptedStep::first_crossing`] looks for a
+/// sign change (at `s = k/4`).
+const CROSSING_SAMPLES: usize = 4;
+/// Most evaluations of the regula falsi in [`AcceptedStep::first_crossing`]
+/// (it converges superlinearly; bisection alone would need about 50 to
+/// reach the resolution of time from a step of 1 s).
+const CROSSING_ITERATIONS: usize = 100;
+/// A crossing is located to this many ulps of the time.
+const CROSSING_RESOLUTION_ULPS: f64 = 4.0;
