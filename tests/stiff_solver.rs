@@ -6,9 +6,11 @@
 #[path = "stiff_problems.rs"]
 mod problems;
 
-use flexgear::solver::stiff::{AcceptedStep, InvalidTolerances, Rodas4, StepMemory, StiffSystem};
+use flexgear::solver::stiff::{
+    AcceptedStep, InvalidTolerances, PreviousStep, Rodas4, StepMemory, StiffSystem,
+};
 use flexgear::solver::{SolverError, Tolerances};
-use problems::{Bouncer, ProtheroRobinson, Smooth, StickSlip, StiffLinear, TwoMass};
+use problems::{Bouncer, Lander, ProtheroRobinson, Smooth, StickSlip, StiffLinear, TwoMass};
 use std::convert::Infallible;
 
 fn tolerances(tolerance: f64) -> Tolerances {
@@ -231,6 +233,65 @@ fn undamped_stiff_oscillator_follows_its_slow_mode_with_long_steps() {
     }
 }
 
+/// The damped oscillator with the dissipated energy as a fifth state, a
+/// quadrature (as the landing's `energy.dissipated`), declared as such or
+/// not.
+struct WithDissipation {
+    oscillator: TwoMass,
+    declared: bool,
+}
+
+impl StiffSystem for WithDissipation {
+    type Error = Infallible;
+    fn dimension(&self) -> usize {
+        5
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+        self.oscillator.rhs(t, &y[..4], &mut dy[..4])?;
+        dy[4] = self.oscillator.dissipation(y);
+        Ok(())
+    }
+    fn quadrature_states(&self) -> usize {
+        usize::from(self.declared)
+    }
+}
+
+/// Energy balance `E(t) + E_dissipated(t) = E(0)` over 5 s, relative to
+/// `E(0)`: measured 2.7e-9 at 1e-8 (0.27 tolerances); 10 tolerances bound it.
+const ENERGY_BALANCE_FACTOR: f64 = 10.0;
+
+#[test]
+fn quadrature_states_are_integrated_alike_with_fewer_right_hand_sides() {
+    let tolerance = 1e-8;
+    let oscillator = TwoMass::landing_like(TwoMass::BETA);
+    let mut runs = Vec::new();
+    for declared in [false, true] {
+        let mut system = WithDissipation {
+            oscillator,
+            declared,
+        };
+        let mut rodas = integrator(&system, tolerance);
+        let (mut t, mut y) = (0.0, [0.01, 0.012, 0.0, 0.5, 0.0]);
+        let initial = oscillator.energy(&y);
+        rodas.advance_to(&mut system, &mut t, &mut y, 5.0).unwrap();
+        let balance = (oscillator.energy(&y) + y[4] - initial).abs() / initial;
+        assert!(
+            balance < ENERGY_BALANCE_FACTOR * tolerance,
+            "energy balance off by {balance:e}"
+        );
+        runs.push((y, rodas.stats()));
+    }
+    let ((plain, plain_stats), (declared, declared_stats)) = (runs[0], runs[1]);
+    // The skipped column is exactly zero when differenced, so nothing changes…
+    assert_eq!(plain.map(f64::to_bits), declared.map(f64::to_bits));
+    assert_eq!(plain_stats.accepted_steps, declared_stats.accepted_steps);
+    // …but one right-hand side per Jacobian.
+    assert_eq!(
+        plain_stats.rhs_evaluations - declared_stats.rhs_evaluations,
+        declared_stats.finite_difference_jacobians
+    );
+}
+
 // ---------------------------------------------------------------- penalty contact
 
 /// Energy drift relative to the drop energy over 5 bounces in 5 s: measured
@@ -414,6 +475,58 @@ fn lugre_block_sticks_and_slips_without_stalling() {
     }
 }
 
+// ---------------------------------------------------------------- a landing in miniature
+
+/// Step budgets of the 5-s miniature landing in one advance at 1e-6 and
+/// 1e-8, twice the measured 962 and 3437 accepted steps (most in the first
+/// 2 s: touchdown, bounce, the legs' 185 rad/s vibration dying out).
+const LANDER_MAX_STEPS: [(f64, u64); 2] = [(1e-6, 2000), (1e-8, 7000)];
+/// Rejections as a fraction of accepted steps (touchdown, lift-off and
+/// stick-slip kinks): measured 17 %.
+const LANDER_MAX_REJECTED_FRACTION: f64 = 0.3;
+/// At rest the normal forces carry the weight; the remaining vibration at
+/// 5 s is far below this fraction of it.
+const LANDER_REST_FORCE_FRACTION: f64 = 1e-6;
+/// The landing's accuracy target (the spec's "positions within 1e-6 m of a
+/// tolerance-1e-12 run" at the default tolerance): measured 5e-10 m at
+/// 1e-6 and 3.7e-11 m at 1e-8.
+const LANDER_POSITION_TOLERANCE: f64 = 1e-6;
+
+fn land(tolerance: f64) -> ([f64; 14], Rodas4) {
+    let mut lander = Lander::DEFAULT;
+    let mut rodas = integrator(&lander, tolerance);
+    let (mut t, mut y) = (0.0, lander.initial_state(0.05, 0.5));
+    rodas.advance_to(&mut lander, &mut t, &mut y, 5.0).unwrap();
+    (y, rodas)
+}
+
+#[test]
+fn miniature_landing_touches_down_and_settles_without_stalling() {
+    let lander = Lander::DEFAULT;
+    let (reference, _) = land(1e-12);
+    for (tolerance, budget) in LANDER_MAX_STEPS {
+        let (y, rodas) = land(tolerance);
+        let stats = rodas.stats();
+        assert!(stats.accepted_steps < budget, "{stats:?}");
+        assert!(
+            (stats.rejected_steps as f64)
+                < LANDER_MAX_REJECTED_FRACTION * stats.accepted_steps as f64,
+            "{stats:?}"
+        );
+        let carried = lander.normal_force(0, &y) + lander.normal_force(1, &y);
+        assert!(
+            (carried - lander.weight()).abs() < LANDER_REST_FORCE_FRACTION * lander.weight(),
+            "normal forces {carried} N for a weight of {} N",
+            lander.weight()
+        );
+        let error = max_abs_difference(&y[..6], &reference[..6]);
+        assert!(
+            error < LANDER_POSITION_TOLERANCE,
+            "tolerance {tolerance:e}: positions off by {error:e} m"
+        );
+    }
+}
+
 // ---------------------------------------------------------------- dense output
 
 /// The continuous extension has order 3 (local error `O(h⁴)`); on the
@@ -559,6 +672,28 @@ fn a_restored_memory_continues_bit_for_bit() {
     assert_eq!(y2.map(f64::to_bits), y.map(f64::to_bits));
     assert_eq!(restored.stats(), rodas.stats());
     assert_eq!(restored.memory(), rodas.memory());
+}
+
+#[test]
+fn a_corrupted_memory_is_ignored_not_a_hang() {
+    let mut system = Smooth;
+    for step in [f64::NAN, -1.0, 0.0, f64::INFINITY] {
+        let mut rodas = integrator(&system, 1e-8);
+        rodas.restore(StepMemory {
+            next_step: Some(step),
+            previous: Some(PreviousStep {
+                size: step,
+                error: f64::NAN,
+            }),
+            ..StepMemory::default()
+        });
+        let (mut t, mut y) = (0.0, [1.0, 1.0]);
+        rodas.advance_to(&mut system, &mut t, &mut y, 2.0).unwrap();
+        assert!(
+            max_abs_difference(&y, &Smooth::exact(2.0)) < 1e-6,
+            "step {step}"
+        );
+    }
 }
 
 /// `y' = 1` whose right-hand side is NaN beyond `y = 0.5` (a model leaving
@@ -732,5 +867,73 @@ fn analytic_and_finite_difference_jacobians_agree() {
     assert!(
         difference < JACOBIAN_DIFFERENCE_FACTOR * tolerance,
         "{difference:e}"
+    );
+}
+
+/// First touchdown of the dropped mass, located on the dense output, against
+/// `√(2/g)` \[s\]: free fall is quadratic, which RODAS4 and its cubic
+/// continuous extension reproduce exactly, so only rounding remains
+/// (measured 1.1e-15 s).
+const TOUCHDOWN_TIME_TOLERANCE: f64 = 1e-12;
+/// First lift-off at tolerance 1e-6, against the closed form of the
+/// harmonic contact phase \[s\]: the position error of the solution and its
+/// interpolant (at most about the tolerance, 1e-6 m) over the lift-off speed
+/// 4.4 m/s would be 2e-7 s; measured 3.2e-10 s (the contact is resolved
+/// with short steps); 1e-8 s bounds it.
+const LIFT_OFF_TIME_TOLERANCE: f64 = 1e-8;
+
+/// Records the crossings of `y = 0` (touchdowns and lift-offs).
+struct Crossings {
+    bouncer: Bouncer,
+    times: Vec<f64>,
+    scratch: [f64; 2],
+}
+
+impl StiffSystem for Crossings {
+    type Error = Infallible;
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+        self.bouncer.rhs(t, y, dy)
+    }
+    fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), Infallible> {
+        if let Some(time) = step.first_crossing(|y| y[0], &mut self.scratch) {
+            assert!(time > step.t_start && time <= step.t);
+            self.times.push(time);
+        }
+        Ok(())
+    }
+}
+
+#[test]
+fn touchdowns_and_lift_offs_are_located_between_steps() {
+    let bouncer = Bouncer::FOOT;
+    let mut system = Crossings {
+        bouncer: Bouncer::FOOT,
+        times: Vec::with_capacity(16),
+        scratch: [0.0; 2],
+    };
+    let mut rodas = integrator(&system, 1e-6);
+    let (mut t, mut y) = (0.0, [1.0, 0.0]);
+    rodas.advance_to(&mut system, &mut t, &mut y, 5.0).unwrap();
+    // Six contacts, each entered and left once before 5 s.
+    assert_eq!(system.times.len(), 12, "{:?}", system.times);
+    let g = problems::G;
+    let touchdown = (2.0 / g).sqrt();
+    let error = system.times[0] - touchdown;
+    assert!(
+        error.abs() < TOUCHDOWN_TIME_TOLERANCE,
+        "touchdown off by {error:e} s"
+    );
+    // In contact y'' = −g − ω² y from y = 0, y' = −v₀: y = y_e + A sin(ωτ + φ)
+    // with y_e = −g/ω², back at 0 after τ = (π + 2 atan(g/(ω v₀)))/ω.
+    let omega = bouncer.stiffness_per_mass.sqrt();
+    let impact_speed = g * touchdown;
+    let contact = (std::f64::consts::PI + 2.0 * (g / (omega * impact_speed)).atan()) / omega;
+    let error = system.times[1] - (touchdown + contact);
+    assert!(
+        error.abs() < LIFT_OFF_TIME_TOLERANCE,
+        "lift-off off by {error:e} s"
     );
 }

@@ -69,7 +69,8 @@ pub struct StiffStats {
     /// differences): one per accepted step, plus one per advance.
     pub jacobian_evaluations: u64,
     /// Jacobians formed by finite differences (counted in
-    /// `jacobian_evaluations` too; each costs `n` right-hand sides).
+    /// `jacobian_evaluations` too; each costs `n` right-hand sides, less the
+    /// [`StiffSystem::quadrature_states`]).
     pub finite_difference_jacobians: u64,
     /// LU factorizations of `I/(hγ) − J`: one per step attempt.
     pub lu_factorizations: u64,
@@ -245,9 +246,9 @@ impl Rodas4 {
     /// Advances `(t, y)` to exactly `end` with error control.
     ///
     /// The last step lands on `end` (`*t == end` on return), never beyond
-    /// it: a remainder up to `LANDING_STRETCH` = 1.1 steps is taken in one
-    /// step, one of up to two steps is split into two equal halves, so the
-    /// last step is never tiny. The step size is remembered across calls
+    /// it: a remainder up to `LANDING_STRETCH` = 1.1 steps (and at most
+    /// `max_step`) is taken in one step, one of up to two steps is split
+    /// into two equal halves, so the last step is never tiny. The step size is remembered across calls
     /// (a step shortened to land does not shrink the memory).
     ///
     /// Each step: `f`, `∂f/∂y` and `∂f/∂t` at the step's start (from
@@ -309,9 +310,11 @@ impl Rodas4 {
         }
         self.prepare(system);
         self.evaluate_point(system, *t, y)?;
+        // A remembered step that is not a positive finite number (a
+        // corrupted saved memory) is as good as none.
         let mut h = match self.memory.next_step {
-            Some(h) => h,
-            None => self.first_step(y),
+            Some(h) if h > 0.0 && h.is_finite() => h,
+            _ => self.first_step(y),
         }
         .min(self.tolerances.max_step);
         // The last rejected attempt at the current point: size and error
@@ -322,7 +325,8 @@ impl Rodas4 {
                 self.evaluate_point(system, *t, y)?;
             }
             let remaining = end - *t;
-            let (size, lands) = if remaining <= LANDING_STRETCH * h {
+            let longest = (LANDING_STRETCH * h).min(self.tolerances.max_step);
+            let (size, lands) = if remaining <= longest {
                 (remaining, true)
             } else if remaining < 2.0 * h {
                 (0.5 * remaining, false)
@@ -452,10 +456,16 @@ impl Rodas4 {
             // perturbation √ε balances truncation and rounding errors for a
             // component of its own size, and below the size at which the
             // error control counts a component as zero it stops shrinking.
+            // Columns of quadrature states are zero: nothing depends on them.
             stats.finite_difference_jacobians += 1;
             let root_eps = f64::EPSILON.sqrt();
+            let quadratures = system.quadrature_states().min(n);
+            let differenced = n - quadratures;
+            for row in work.jacobian.chunks_exact_mut(n) {
+                row[differenced..].fill(0.0);
+            }
             work.argument.copy_from_slice(y);
-            for (j, &yj) in y.iter().enumerate() {
+            for (j, &yj) in y[..differenced].iter().enumerate() {
                 let typical = (work.absolute[j] / self.tolerances.relative).min(1.0);
                 work.argument[j] = yj + root_eps * yj.abs().max(typical);
                 let delta = work.argument[j] - yj;
@@ -597,13 +607,19 @@ impl Rodas4 {
         let error = error.max(MIN_ERROR);
         let standard = SAFETY * error.powf(-1.0 / ERROR_EXPONENT);
         let mut factor = match self.memory.previous {
-            Some(previous) => {
+            // (Only a sane memory: positive finite size and error.)
+            Some(previous)
+                if previous.size > 0.0
+                    && previous.size.is_finite()
+                    && previous.error > 0.0
+                    && previous.error.is_finite() =>
+            {
                 let predictive = standard
                     * (size / previous.size)
                     * (previous.error / error).powf(1.0 / ERROR_EXPONENT);
                 standard.min(predictive)
             }
-            None => standard,
+            _ => standard,
         };
         factor = factor.clamp(MIN_ACCEPTED_FACTOR, MAX_GROWTH);
         if after_rejection {
