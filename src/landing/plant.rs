@@ -222,11 +222,6 @@ impl LandingPlant {
         &self.evaluation
     }
 
-    /// `q̈` of the last [`LandingPlant::evaluate`].
-    pub fn accelerations(&self) -> &[f64] {
-        &self.dynamics.generalized
-    }
-
     /// Moves the bodies to `q`, `q̇` of `y` with `q̈ = 0` (their
     /// accelerations are then the velocity-product terms `J̇ q̇`).
     pub fn update_kinematics(&mut self, y: &[f64]) {
@@ -387,6 +382,21 @@ impl StiffSystem for LandingPlant {
         dy[layout.dissipated()] = e.dissipation;
         dy[layout.input()] = e.input_power;
         Ok(())
+    }
+
+    /// The bristle states get `solver.absoluteTolerance` scaled to their
+    /// size: `|z| ≤ μ_s/σ₀` (7e-5 m by default), against positions of the
+    /// order of the leg length `l`, so their factor is `μ_s/(σ₀ l)` (at
+    /// most 1); everything else keeps the tolerance as stated.
+    fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
+        factors.fill(1.0);
+        let f = &self.params.friction;
+        let scale = (f.static_coefficient / (f.sigma0 * self.section.length)).min(1.0);
+        if f.is_on() {
+            for leg in 0..2 {
+                factors[self.layout.bristle(leg)] = scale;
+            }
+        }
     }
 
     /// The discrete states after each accepted step: [`LandingPlant::accept`].
