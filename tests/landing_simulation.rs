@@ -298,8 +298,8 @@ fn passive_gear_stays_on_gentle_slope_and_slides_on_steep_one() {
 }
 
 /// ±5° deck roll at 0.1 Hz about the landing spot, the gear standing on
-/// it: the largest |θ| over the last 10 s of 12 s (after the start
-/// transient), over the amplitude; and the largest stress ratio.
+/// it: the largest |θ| from 2 s to 8 s (after the start transient; the deck
+/// peaks at 2.5 s and 7.5 s), over the amplitude; and the largest stress ratio.
 fn rolling_deck(enabled: bool) -> (f64, f64) {
     let amplitude = 5f64.to_radians();
     let omega = TAU * 0.1;
@@ -310,7 +310,7 @@ fn rolling_deck(enabled: bool) -> (f64, f64) {
     let mut sim = LandingSimulation::new(p, 0.0).unwrap();
     let (mut worst, mut stress) = (0.0f64, 0.0f64);
     let step = 1e-2;
-    for k in 0..1200 {
+    for k in 0..800 {
         let t = k as f64 * step;
         let (s, c) = (omega * t).sin_cos();
         let i = sim.inputs_mut();
