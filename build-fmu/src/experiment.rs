@@ -198,9 +198,12 @@ impl Recording {
                 if *t < summary.from_time {
                     continue;
                 }
+                // The largest of `x`, `|x|` or `-x`: a minimum is minus the
+                // largest of `-x`.
                 let x = match summary.measure {
                     Measure::Max => x,
                     Measure::MaxAbs => x.abs(),
+                    Measure::Min => -x,
                 };
                 // NaN propagates, so a broken run cannot look fine.
                 result = Some(match result {
@@ -209,7 +212,12 @@ impl Recording {
                 });
             }
         }
-        result.ok_or_else(|| {
+        let sign = if summary.measure == Measure::Min {
+            -1.0
+        } else {
+            1.0
+        };
+        result.map(|r| sign * r).ok_or_else(|| {
             format!(
                 "summary `{}`: no samples at t >= {}",
                 summary.label, summary.from_time
@@ -261,6 +269,7 @@ mod tests {
         assert_eq!(r.summarize(&summary(&["a"], 0.0, Measure::Max)), Ok(9.0));
         assert_eq!(r.summarize(&summary(&["a"], 0.5, Measure::MaxAbs)), Ok(7.0));
         assert_eq!(r.summarize(&summary(&["a"], 1.0, Measure::Max)), Ok(2.0));
+        assert_eq!(r.summarize(&summary(&["a"], 0.0, Measure::Min)), Ok(-7.0));
         assert_eq!(
             r.summarize(&summary(&["a", "b"], 1.0, Measure::MaxAbs)),
             Ok(3.0)

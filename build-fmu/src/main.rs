@@ -198,7 +198,7 @@ fn smoke_run(id: &str, fmu: &Path, plan: &ExperimentPlan, out_dir: &Path) -> Res
     write_file(&csv_path, run.recording.to_csv().as_bytes())?;
     let svg_path = out_dir.join(format!("{id}-default.svg"));
     let title = format!("{id}: default experiment");
-    let svg = plot::plot_svg(&title, &run.recording, plan.panels)?;
+    let svg = plot::plot_svg(&title, &run.recording, plan.panels, plan.plot_until)?;
     write_file(&svg_path, svg.as_bytes())?;
     println!("wrote {}", csv_path.display());
     println!("wrote {}", svg_path.display());

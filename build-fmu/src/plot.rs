@@ -32,7 +32,13 @@ fn register_sans_serif() -> Result<(), String> {
 }
 
 /// The SVG of `panels`, top to bottom, from `recording`.
-pub fn plot_svg(title: &str, recording: &Recording, panels: &[Panel]) -> Result<String, String> {
+/// `until` ends the time axis there (the recording may go on).
+pub fn plot_svg(
+    title: &str,
+    recording: &Recording,
+    panels: &[Panel],
+    until: Option<f64>,
+) -> Result<String, String> {
     register_sans_serif()?;
     let mut svg = String::new();
     {
@@ -44,7 +50,13 @@ pub fn plot_svg(title: &str, recording: &Recording, panels: &[Panel]) -> Result<
             .titled(title, ("sans-serif", 22))
             .map_err(|e| fail(&e))?;
         let areas = root.split_evenly((panels.len(), 1));
-        let (t0, t1) = match (recording.time.first(), recording.time.last()) {
+        let shown = recording
+            .time
+            .iter()
+            .take_while(|&&t| until.is_none_or(|end| t <= end))
+            .count();
+        let time = &recording.time[..shown];
+        let (t0, t1) = match (time.first(), time.last()) {
             (Some(&a), Some(&b)) if b > a => (a, b),
             _ => return Err(fail(&"the recording spans no time")),
         };
@@ -55,7 +67,7 @@ pub fn plot_svg(title: &str, recording: &Recording, panels: &[Panel]) -> Result<
                 .map(|name| {
                     recording
                         .column(name)
-                        .map(|c| (*name, decimate(&recording.time, &c)))
+                        .map(|c| (*name, decimate(time, &c[..shown])))
                         .ok_or_else(|| fail(&format!("`{name}` was not recorded")))
                 })
                 .collect::<Result<Vec<_>, _>>()?;
@@ -71,10 +83,12 @@ pub fn plot_svg(title: &str, recording: &Recording, panels: &[Panel]) -> Result<
                 .y_label_area_size(70)
                 .build_cartesian_2d(t0..t1, lo..hi)
                 .map_err(|e| fail(&e))?;
+            let span = hi - lo;
             chart
                 .configure_mesh()
                 .x_desc("time [s]")
                 .y_desc(panel.y_label)
+                .y_label_formatter(&|y| tick(*y, span))
                 .draw()
                 .map_err(|e| fail(&e))?;
             for (i, (name, points)) in series.into_iter().enumerate() {
@@ -96,6 +110,19 @@ pub fn plot_svg(title: &str, recording: &Recording, panels: &[Panel]) -> Result<
         root.present().map_err(|e| fail(&e))?;
     }
     Ok(svg)
+}
+
+/// A y tick label with as many decimals as the axis `span` needs to tell
+/// its ticks apart; scientific notation for tiny spans or large values.
+fn tick(y: f64, span: f64) -> String {
+    const SMALLEST_PLAIN_SPAN: f64 = 1e-3;
+    const LARGEST_PLAIN_VALUE: f64 = 1e5;
+    if span < SMALLEST_PLAIN_SPAN || y.abs() >= LARGEST_PLAIN_VALUE {
+        format!("{y:.2e}")
+    } else {
+        let decimals = (1.0 - span.log10().floor()).max(0.0) as usize;
+        format!("{y:.decimals$}")
+    }
 }
 
 /// The y range of the finite values, widened by 5 % (and around a constant).
@@ -146,6 +173,15 @@ mod tests {
     use super::*;
 
     #[test]
+    fn ticks_carry_the_decimals_their_span_needs() {
+        assert_eq!(tick(0.25, 0.35), "0.25");
+        assert_eq!(tick(450.0, 450.0), "450");
+        assert_eq!(tick(0.0125, 0.02), "0.013");
+        assert_eq!(tick(3e-16, 1e-15), "3.00e-16");
+        assert_eq!(tick(1.14e11, 1e3), "1.14e11");
+    }
+
+    #[test]
     fn decimation_keeps_the_extremes_in_time_order() {
         let n = 100_000;
         let time: Vec<f64> = (0..n).map(|k| k as f64).collect();
@@ -178,7 +214,7 @@ mod tests {
                 series: &["y"],
             },
         ];
-        let svg = plot_svg("Test run", &recording, &panels).unwrap();
+        let svg = plot_svg("Test run", &recording, &panels, None).unwrap();
         assert!(svg.starts_with("<svg"));
         for text in ["Test run", "Both", "Only y", "time [s]"] {
             assert!(svg.contains(text), "{text}");
@@ -202,7 +238,7 @@ mod tests {
             y_label: "m",
             series: &["z"],
         }];
-        let e = plot_svg("Test run", &recording, &missing).unwrap_err();
+        let e = plot_svg("Test run", &recording, &missing, None).unwrap_err();
         assert!(e.contains("`z` was not recorded"), "{e}");
     }
 }

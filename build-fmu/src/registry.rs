@@ -30,6 +30,8 @@ pub struct ExperimentPlan {
     pub panels: &'static [Panel],
     /// The figures printed at the end of the run.
     pub summaries: &'static [Summary],
+    /// Where the plot's time axis ends (`None`: at the end of the run).
+    pub plot_until: Option<f64>,
 }
 
 /// One panel of the plot: a few recorded variables over time.
@@ -51,6 +53,7 @@ pub struct Summary {
 /// How a [`Summary`] reduces its samples to one number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Measure {
+    Min,
     Max,
     MaxAbs,
 }
@@ -105,6 +108,7 @@ pub const FLEXGEAR_EXPERIMENT: ExperimentPlan = ExperimentPlan {
             measure: Measure::Max,
         },
     ],
+    plot_until: None,
 };
 
 /// The Baseline smoke run: the exact decay of `x` from `x0`.
@@ -121,6 +125,7 @@ const BASELINE_EXPERIMENT: ExperimentPlan = ExperimentPlan {
         from_time: 0.0,
         measure: Measure::MaxAbs,
     }],
+    plot_until: None,
 };
 
 /// The DeckMotion smoke run: ten minutes of the default sea state 6 at the
@@ -158,6 +163,81 @@ const DECK_MOTION_EXPERIMENT: ExperimentPlan = ExperimentPlan {
             measure: Measure::MaxAbs,
         },
     ],
+    plot_until: None,
+};
+
+/// The FlexGearLanding smoke run: the default 0.5 m/s touchdown on a still
+/// deck (heights, roll, foot forces, stress ratios, slide).
+const FLEXGEAR_LANDING_EXPERIMENT: ExperimentPlan = ExperimentPlan {
+    recorded: &[
+        "fuselage.y",
+        "fuselage.deckClearance",
+        "footR.position.y",
+        "footL.position.y",
+        "fuselage.roll",
+        "fuselage.rollRelativeToDeck",
+        "footR.normalForce",
+        "footL.normalForce",
+        "legR.stressRatio",
+        "legL.stressRatio",
+        "landing.maxSlide",
+        "landing.maxSpread",
+        "control.torque",
+    ],
+    panels: &[
+        Panel {
+            title: "Heights: fuselage centre, its clearance above the deck, feet",
+            y_label: "m",
+            series: &[
+                "fuselage.y",
+                "fuselage.deckClearance",
+                "footR.position.y",
+                "footL.position.y",
+            ],
+        },
+        Panel {
+            title: "Roll: inertial and relative to the deck",
+            y_label: "rad",
+            series: &["fuselage.roll", "fuselage.rollRelativeToDeck"],
+        },
+        Panel {
+            title: "Normal force on each foot",
+            y_label: "N",
+            series: &["footR.normalForce", "footL.normalForce"],
+        },
+        Panel {
+            title: "Stress ratio of each leg (1 = yield)",
+            y_label: "1",
+            series: &["legR.stressRatio", "legL.stressRatio"],
+        },
+        Panel {
+            title: "Slide of the gear and spread of the feet along the deck (largest so far)",
+            y_label: "m",
+            series: &["landing.maxSlide", "landing.maxSpread"],
+        },
+    ],
+    summaries: &[
+        Summary {
+            label: "lowest fuselage clearance above the deck [m]",
+            variables: &["fuselage.deckClearance"],
+            from_time: 0.0,
+            measure: Measure::Min,
+        },
+        Summary {
+            label: "peak normal force on a foot [N]",
+            variables: &["footR.normalForce", "footL.normalForce"],
+            from_time: 0.0,
+            measure: Measure::Max,
+        },
+        Summary {
+            label: "maximum stress ratio [1]",
+            variables: &["legR.stressRatio", "legL.stressRatio"],
+            from_time: 0.0,
+            measure: Measure::Max,
+        },
+    ],
+    // The touchdown and its transients are over within a second.
+    plot_until: Some(1.0),
 };
 
 /// Every FMU of the workspace, built in this order.
@@ -166,6 +246,7 @@ pub const FMUS: &[FmuSource] = &[
     FmuSource { id: "FlexGear", package: "flexgear-fmu", lib_name: "FlexGear", experiment: Some(&FLEXGEAR_EXPERIMENT) },
     FmuSource { id: "Baseline", package: "baseline-fmu", lib_name: "Baseline", experiment: Some(&BASELINE_EXPERIMENT) },
     FmuSource { id: "DeckMotion", package: "deck-motion", lib_name: "DeckMotion", experiment: Some(&DECK_MOTION_EXPERIMENT) },
+    FmuSource { id: "FlexGearLanding", package: "flexgear-landing-fmu", lib_name: "FlexGearLanding", experiment: Some(&FLEXGEAR_LANDING_EXPERIMENT) },
 ];
 
 /// The FMU with identifier `id`.

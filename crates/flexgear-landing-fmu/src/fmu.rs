@@ -1,0 +1,330 @@
+//! FlexGearLanding as an FMI 2.0 Co-Simulation slave: the [`Fmi2Model`] of
+//! the generic layer around a [`LandingSimulation`], dispatched through the
+//! rows of [`crate::variables`].
+//!
+//! - Parameters are checked value by value when set (the table's `min`/`max`
+//!   in the layer, each rule of [`LandingParams::validate`] here). Rules
+//!   that relate two parameters (`friction.coulomb <= friction.static`,
+//!   friction on or off) are checked at `fmi2ExitInitializationMode`, so an
+//!   importer may set the parameters in any order (docs/FMU.md §3).
+//! - The gear is placed at `fmi2ExitInitializationMode`, from the deck
+//!   inputs in force then (docs/LANDING.md §5).
+//! - The outputs are computed once per state, after every change (a step,
+//!   a set), so that reading them is a field access; the plant needs its
+//!   scratch space (`&mut`) to evaluate them.
+
+use flexgear::design;
+use flexgear::landing::{
+    LandingInputs, LandingMetrics, LandingOutputs, LandingParams, LandingSimulation,
+    LandingSnapshot,
+};
+use flexgear::model::params::{ParamError, Rule};
+use flexgear::model::Ramp;
+use flexgear::solver::stiff::StepMemory;
+use fmi2_export::fmu_state::{Decoder, Encoder};
+use fmi2_export::table::Place;
+use fmi2_export::variable::ModelInfo;
+use fmi2_export::{Fmi2Model, ModelError, StepFailure};
+use serde::{Deserialize, Serialize};
+
+use crate::variables::{MODEL_INFO, PLACES};
+
+/// What the output rows read: the outputs of the current state and the
+/// landing metrics held so far.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Observed {
+    /// `fuselage.*`, `footR.*`, `legR.*`, `energy.*`, ... now.
+    pub now: LandingOutputs,
+    /// `landing.*`.
+    pub landing: LandingMetrics,
+}
+
+/// One FlexGearLanding instance.
+#[derive(Clone, Debug)]
+pub struct FlexGearLandingFmu {
+    /// The parameters as set (those of `sim` once they are consistent).
+    params: LandingParams,
+    /// A rule relating two parameters that the set ones break, checked
+    /// again at `fmi2ExitInitializationMode`.
+    inconsistent: Option<ParamError>,
+    sim: LandingSimulation,
+    /// The outputs of the current state, or why there are none.
+    observed: Result<Observed, String>,
+}
+
+/// The part of the FMU state that is not a parameter.
+#[derive(Serialize, Deserialize)]
+struct DynamicState {
+    time: f64,
+    state: Vec<f64>,
+    inputs: LandingInputs,
+    integrator: StepMemory,
+    engaged_at: Option<f64>,
+    metrics: LandingMetrics,
+}
+
+fn error(e: impl std::fmt::Display) -> ModelError {
+    ModelError::new(e.to_string())
+}
+
+/// A rule that relates two parameters: checked at
+/// `fmi2ExitInitializationMode`, not at each set.
+fn relates_two_parameters(rule: Rule) -> bool {
+    matches!(rule, Rule::AtMost(_) | Rule::PositiveUnless(_))
+}
+
+/// Whether `a` and `b` differ only in the parameters that are tunable
+/// (may change between steps).
+fn only_tunables_differ(a: &LandingParams, b: &LandingParams) -> bool {
+    let mut b_with_a_tunables = *b;
+    b_with_a_tunables.controller = a.controller;
+    b_with_a_tunables.reference.amplitude = a.reference.amplitude;
+    b_with_a_tunables.reference.frequency = a.reference.frequency;
+    b_with_a_tunables.solver = a.solver;
+    b_with_a_tunables == *a
+}
+
+impl FlexGearLandingFmu {
+    /// A simulation of `params` at `start_time` with `inputs` in force,
+    /// the gear placed from them.
+    fn start(
+        params: LandingParams,
+        start_time: f64,
+        inputs: LandingInputs,
+    ) -> Result<LandingSimulation, ModelError> {
+        let mut sim = LandingSimulation::new(params, start_time).map_err(error)?;
+        *sim.inputs_mut() = inputs;
+        sim.reinitialize().map_err(error)?;
+        Ok(sim)
+    }
+
+    /// Recomputes what the output rows read.
+    fn observe(&mut self) {
+        self.observed = self
+            .sim
+            .outputs()
+            .map(|now| Observed {
+                now,
+                landing: *self.sim.metrics(),
+            })
+            .map_err(|e| format!("no outputs at t = {} s: {e}", self.sim.time()));
+    }
+
+    /// The parameter set the rows read.
+    pub fn parameters(&self) -> &LandingParams {
+        &self.params
+    }
+
+    /// Applies a parameter change: each value checked; tunables retune the
+    /// running simulation, others restart it (before the run starts: the
+    /// layer refuses fixed parameters later).
+    pub fn change_parameters(
+        &mut self,
+        change: impl FnOnce(&mut LandingParams),
+    ) -> Result<(), ModelError> {
+        let mut params = self.params;
+        change(&mut params);
+        self.inconsistent = match params.validate() {
+            Ok(()) => None,
+            Err(e) if relates_two_parameters(e.rule) => Some(e),
+            Err(e) => return Err(error(e)),
+        };
+        if self.inconsistent.is_none() {
+            if only_tunables_differ(self.sim.params(), &params) {
+                self.sim.set_controller(params.controller).map_err(error)?;
+                self.sim
+                    .set_reference(params.reference.amplitude, params.reference.frequency)
+                    .map_err(error)?;
+                self.sim.set_solver(params.solver).map_err(error)?;
+            } else {
+                self.sim = Self::start(params, self.sim.time(), *self.sim.inputs())?;
+            }
+            self.observe();
+        }
+        self.params = params;
+        Ok(())
+    }
+
+    /// What the output rows read.
+    pub fn outputs(&self) -> Result<&Observed, ModelError> {
+        self.observed.as_ref().map_err(ModelError::new)
+    }
+
+    /// The input `field` at the current time.
+    pub fn input(&self, field: fn(&LandingInputs) -> &Ramp) -> f64 {
+        field(self.sim.inputs()).at(self.sim.time())
+    }
+
+    /// A new value of the input `field` (held constant until a slope is set).
+    pub fn set_input(&mut self, field: fn(&mut LandingInputs) -> &mut Ramp, value: f64) {
+        let time = self.sim.time();
+        field(self.sim.inputs_mut()).set(value, time);
+        self.observe();
+    }
+
+    /// The first-order slope of the input `field` from now on.
+    pub fn set_input_slope(&mut self, field: fn(&mut LandingInputs) -> &mut Ramp, slope: f64) {
+        let time = self.sim.time();
+        let ramp = field(self.sim.inputs_mut());
+        let current = ramp.at(time);
+        ramp.set(current, time);
+        ramp.set_slope(slope);
+        self.observe();
+    }
+
+    /// `gear.totalInertia`: the controller's `J` \[kg·m²\].
+    pub fn gear_total_inertia(&self) -> Result<f64, ModelError> {
+        Ok(self.sim.plant().controller.gear_inertia)
+    }
+
+    /// `gear.totalMass` \[kg\].
+    pub fn gear_total_mass(&self) -> Result<f64, ModelError> {
+        Ok(self.sim.plant().total_mass)
+    }
+
+    /// `leg.mass` \[kg\]: one leg, all its links.
+    pub fn leg_mass(&self) -> Result<f64, ModelError> {
+        let section = &self.sim.plant().section;
+        Ok(section.mass_per_length * section.length)
+    }
+
+    /// `leg.naturalFrequency` \[Hz\]: the clamped beam's first frequency.
+    pub fn leg_natural_frequency(&self) -> Result<f64, ModelError> {
+        Ok(self.sim.plant().chain.first_frequency / std::f64::consts::TAU)
+    }
+
+    /// `leg.maxTipSlope` (docs/DESIGN.md §2).
+    pub fn leg_max_tip_slope(&self) -> Result<f64, ModelError> {
+        let leg = &self.params.leg;
+        design::max_tip_slope(
+            leg.youngs_modulus,
+            leg.yield_strength,
+            leg.safety_factor,
+            leg.length,
+            leg.thickness,
+        )
+        .map_err(error)
+    }
+}
+
+impl Fmi2Model for FlexGearLandingFmu {
+    fn info() -> &'static ModelInfo {
+        &MODEL_INFO
+    }
+
+    fn places() -> &'static [Place<Self>] {
+        PLACES
+    }
+
+    fn new() -> Self {
+        let params = LandingParams::default();
+        let sim = LandingSimulation::new(params, MODEL_INFO.default_experiment.start_time)
+            .expect("the defaults are valid (tested)");
+        let mut fmu = FlexGearLandingFmu {
+            params,
+            inconsistent: None,
+            sim,
+            observed: Err(String::new()),
+        };
+        fmu.observe();
+        fmu
+    }
+
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        _stop_time: Option<f64>,
+    ) -> Result<(), ModelError> {
+        if let Some(tolerance) = tolerance {
+            let mut solver = self.params.solver;
+            solver.relative_tolerance = tolerance;
+            solver.validate().map_err(|e| {
+                ModelError::new(format!(
+                    "fmi2SetupExperiment: tolerance {tolerance} refused: {e}"
+                ))
+            })?;
+            self.params.solver = solver;
+        }
+        if self.inconsistent.is_none() {
+            self.sim = Self::start(self.params, start_time, *self.sim.inputs())?;
+            self.observe();
+        } else {
+            // Placed at fmi2ExitInitializationMode, once consistent.
+            self.sim = Self::start(*self.sim.params(), start_time, *self.sim.inputs())?;
+        }
+        Ok(())
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<(), ModelError> {
+        self.params.validate().map_err(error)?;
+        self.inconsistent = None;
+        self.sim = Self::start(self.params, self.sim.time(), *self.sim.inputs())?;
+        self.observe();
+        self.observed.as_ref().map(|_| ()).map_err(ModelError::new)
+    }
+
+    fn do_step(&mut self, current_communication_point: f64, step: f64) -> Result<(), StepFailure> {
+        let end = current_communication_point + step;
+        let advanced = self.sim.advance_to(end);
+        self.observe();
+        advanced.map_err(|e| StepFailure::Discard {
+            last_successful_time: self.sim.time(),
+            reason: format!(
+                "fmi2DoStep: integration from t = {current_communication_point} s failed: {e}"
+            ),
+        })
+    }
+
+    fn time(&self) -> f64 {
+        self.sim.time()
+    }
+
+    fn serialize_state(&self, e: &mut Encoder<'_>) {
+        let LandingSnapshot {
+            params: _,
+            time,
+            state,
+            inputs,
+            integrator,
+            engaged_at,
+            metrics,
+        } = self.sim.snapshot();
+        let dynamic = DynamicState {
+            time,
+            state,
+            inputs,
+            integrator,
+            engaged_at,
+            metrics,
+        };
+        let bytes = postcard::to_allocvec(&dynamic)
+            .expect("postcard encodes plain numbers and vectors without failing");
+        e.bytes(&bytes);
+    }
+
+    fn deserialize_state(&mut self, d: &mut Decoder<'_>) -> Result<(), ModelError> {
+        let bytes = d.bytes()?;
+        let dynamic: DynamicState = postcard::from_bytes(bytes)
+            .map_err(|e| ModelError::new(format!("serialized FMU state malformed: {e}")))?;
+        let expected = self.sim.state().len();
+        if dynamic.state.len() != expected {
+            return Err(ModelError::new(format!(
+                "serialized FMU state malformed: {} states for a model of {expected}",
+                dynamic.state.len()
+            )));
+        }
+        self.sim = LandingSimulation::from_snapshot(LandingSnapshot {
+            params: self.params,
+            time: dynamic.time,
+            state: dynamic.state,
+            inputs: dynamic.inputs,
+            integrator: dynamic.integrator,
+            engaged_at: dynamic.engaged_at,
+            metrics: dynamic.metrics,
+        })
+        .map_err(error)?;
+        self.observe();
+        Ok(())
+    }
+}
