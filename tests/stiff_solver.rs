@@ -135,6 +135,9 @@ impl<S: StiffSystem> StiffSystem for Logged<S> {
     fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
         self.system.absolute_tolerance_factors(factors);
     }
+    fn relative_tolerance_factors(&self, factors: &mut [f64]) {
+        self.system.relative_tolerance_factors(factors);
+    }
     fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), S::Error> {
         assert_eq!(step.t_start, self.log.last_t, "steps follow each other");
         assert!(step.t > step.t_start);
@@ -830,6 +833,54 @@ fn tolerances_are_validated() {
         // (Compared as text: NaN is not equal to itself.)
         assert_eq!(format!("{rejected:?}"), format!("{tolerances:?}"));
     }
+}
+
+/// The bouncing mass with its tolerances scaled per component by `factor`
+/// (both absolute and relative).
+struct Scaled {
+    bouncer: Bouncer,
+    factor: f64,
+}
+
+impl StiffSystem for Scaled {
+    type Error = Infallible;
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+        self.bouncer.rhs(t, y, dy)
+    }
+    fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
+        factors.fill(self.factor);
+    }
+    fn relative_tolerance_factors(&self, factors: &mut [f64]) {
+        factors.fill(self.factor);
+    }
+}
+
+#[test]
+fn tolerance_factors_scale_the_error_weights_per_component() {
+    let run = |tolerance: f64, factor: f64| {
+        let mut system = Scaled {
+            bouncer: Bouncer::FOOT,
+            factor,
+        };
+        let mut rodas = integrator(&system, tolerance);
+        let (mut t, mut y) = (0.0, [1.0, 0.0]);
+        rodas.advance_to(&mut system, &mut t, &mut y, 5.0).unwrap();
+        (y, rodas.stats())
+    };
+    // 1e-8 · 100 rounds to exactly 1e-6: the same error weights, so the
+    // same run to the last bit.
+    assert_eq!(1e-8 * 100.0, 1e-6);
+    let (plain, plain_stats) = run(1e-6, 1.0);
+    let (scaled, scaled_stats) = run(1e-8, 100.0);
+    let (tight, tight_stats) = run(1e-8, 1.0);
+    assert_eq!(plain_stats, scaled_stats);
+    assert_eq!(plain.map(f64::to_bits), scaled.map(f64::to_bits));
+    // Unscaled, the tighter tolerance takes more steps.
+    assert!(tight_stats.accepted_steps > plain_stats.accepted_steps);
+    assert_ne!(plain, tight);
 }
 
 /// The analytic and the finite-difference Jacobian give the same solution

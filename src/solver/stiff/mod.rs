@@ -189,6 +189,18 @@ pub trait StiffSystem {
         factors.fill(1.0);
     }
 
+    /// Writes a factor per component by which the relative tolerance is
+    /// multiplied (default 1 for all); read once at the start of every
+    /// advance. With [`StiffSystem::absolute_tolerance_factors`] it scales a
+    /// component's whole error weight: a mechanical system whose results are
+    /// its positions can relax the velocities (factor ~100 on both: a
+    /// velocity error `ε` at frequency `ω` moves the position by about
+    /// `ε/ω`), which is what keeps the step from resolving fast, lightly
+    /// damped vibrations whose positions are far below the tolerance.
+    fn relative_tolerance_factors(&self, factors: &mut [f64]) {
+        factors.fill(1.0);
+    }
+
     /// Called after every accepted step, with the step and its dense output
     /// (for maxima over the run, or to locate an event between steps). The
     /// default does nothing. An error stops the advance (reported as

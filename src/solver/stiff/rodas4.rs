@@ -137,8 +137,8 @@ struct Work {
     stages: Vec<f64>,
     /// The candidate `y₁`.
     candidate: Vec<f64>,
-    /// Absolute tolerance per component (`absolute` × the system's factors).
-    absolute: Vec<f64>,
+    /// The tolerances per component.
+    scales: Scales,
     /// `I/(hγ) − J` and its factors.
     lu: Lu,
     /// The last accepted step: its start, end, and dense-output vectors.
@@ -189,7 +189,10 @@ impl Rodas4 {
                 rhs: vec![0.0; n],
                 stages: vec![0.0; STAGES * n],
                 candidate: vec![0.0; n],
-                absolute: vec![0.0; n],
+                scales: Scales {
+                    absolute: vec![0.0; n],
+                    relative: vec![0.0; n],
+                },
                 lu: Lu::new(n),
                 step_start: vec![0.0; n],
                 step_end: vec![0.0; n],
@@ -417,14 +420,16 @@ impl Rodas4 {
         assert_eq!(y.len(), self.n, "state length");
     }
 
-    /// Per-advance setup: the absolute tolerance per component; `f` and the
+    /// Per-advance setup: the tolerances per component; `f` and the
     /// Jacobians are re-evaluated (the caller may have changed the state or
     /// the system's inputs since the last call).
     fn prepare<S: StiffSystem>(&mut self, system: &S) {
-        let absolute = &mut self.work.absolute;
-        system.absolute_tolerance_factors(absolute);
-        for a in absolute.iter_mut() {
+        let scales = &mut self.work.scales;
+        system.absolute_tolerance_factors(&mut scales.absolute);
+        system.relative_tolerance_factors(&mut scales.relative);
+        for (a, r) in scales.absolute.iter_mut().zip(&mut scales.relative) {
             *a *= self.tolerances.absolute;
+            *r *= self.tolerances.relative;
         }
         self.work.point_valid = false;
     }
@@ -466,7 +471,8 @@ impl Rodas4 {
             }
             work.argument.copy_from_slice(y);
             for (j, &yj) in y[..differenced].iter().enumerate() {
-                let typical = (work.absolute[j] / self.tolerances.relative).min(1.0);
+                let scales = &work.scales;
+                let typical = (scales.absolute[j] / scales.relative[j]).min(1.0);
                 work.argument[j] = yj + root_eps * yj.abs().max(typical);
                 let delta = work.argument[j] - yj;
                 rhs(system, stats, t, &work.argument, &mut work.rhs)?;
@@ -500,20 +506,8 @@ impl Rodas4 {
 
     /// First step guess `0.01 ‖y‖/‖f‖` (weighted RMS norms, HNW I §II.4).
     fn first_step(&self, y: &[f64]) -> f64 {
-        let norm_y = weighted_rms(
-            y.iter().copied(),
-            y,
-            y,
-            &self.work.absolute,
-            &self.tolerances,
-        );
-        let norm_f = weighted_rms(
-            self.work.f0.iter().copied(),
-            y,
-            y,
-            &self.work.absolute,
-            &self.tolerances,
-        );
+        let norm_y = weighted_rms(y.iter().copied(), y, y, &self.work.scales);
+        let norm_f = weighted_rms(self.work.f0.iter().copied(), y, y, &self.work.scales);
         if norm_y < FIRST_STEP_NORM_FLOOR || norm_f < FIRST_STEP_NORM_FLOOR {
             FALLBACK_FIRST_STEP
         } else {
@@ -571,13 +565,7 @@ impl Rodas4 {
             axpy(*m, u, &mut work.candidate);
         }
         let estimate = &work.stages[(STAGES - 1) * n..];
-        let error = weighted_rms(
-            estimate.iter().copied(),
-            y,
-            &work.candidate,
-            &work.absolute,
-            &self.tolerances,
-        );
+        let error = weighted_rms(estimate.iter().copied(), y, &work.candidate, &work.scales);
         let finite = work.candidate.iter().all(|v| v.is_finite());
         Ok(Attempt::Estimated(if finite { error } else { f64::NAN }))
     }
@@ -697,19 +685,22 @@ fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
     }
 }
 
-/// Weighted RMS norm `√(Σ (e_i/sc_i)²/n)`, `sc_i = atol_i + rtol ·
+/// Absolute and relative tolerance per component: the settings times the
+/// system's factors.
+#[derive(Clone, Debug)]
+struct Scales {
+    absolute: Vec<f64>,
+    relative: Vec<f64>,
+}
+
+/// Weighted RMS norm `√(Σ (e_i/sc_i)²/n)`, `sc_i = atol_i + rtol_i ·
 /// max(|a_i|, |b_i|)` (HNW I, Eq. 4.11).
-fn weighted_rms(
-    error: impl Iterator<Item = f64>,
-    a: &[f64],
-    b: &[f64],
-    absolute: &[f64],
-    tolerances: &Tolerances,
-) -> f64 {
+fn weighted_rms(error: impl Iterator<Item = f64>, a: &[f64], b: &[f64], scales: &Scales) -> f64 {
     let mut sum = 0.0;
     let mut count = 0usize;
-    for (((e, a), b), atol) in error.zip(a).zip(b).zip(absolute) {
-        let scale = atol + tolerances.relative * a.abs().max(b.abs());
+    let tolerances = scales.absolute.iter().zip(&scales.relative);
+    for (((e, a), b), (atol, rtol)) in error.zip(a).zip(b).zip(tolerances) {
+        let scale = atol + rtol * a.abs().max(b.abs());
         sum += (e / scale).powi(2);
         count += 1;
     }
