@@ -90,6 +90,20 @@
 //! n = 22 / 50 / 90 with the analytic Jacobian, 8.1 / 64 / 387 µs with
 //! finite differences.
 //!
+//! On the landing plant itself (`src/landing` of the plant's branch at
+//! commit 889fcea, finite-difference Jacobian, `rtol` 1e-6, `atol` 1e-8,
+//! `max_step` 1e-2, the 5-s default landing in one advance): PRB 3R
+//! (n = 22) takes 4706 steps (105 ms); most of them resolve a fast, lightly
+//! damped vibration of the tip joints whose *velocities* exceed the
+//! tolerance while its positions are far below it. Relaxing the velocity
+//! components by 100 ([`StiffSystem::absolute_tolerance_factors`] and
+//! [`StiffSystem::relative_tolerance_factors`]) gives 1319 steps (29 ms);
+//! sampled every 10 ms (1557 steps), the fuselage positions stay within
+//! 1.3e-8 m of a run at 1e-11 (1.4e-10 m unrelaxed). The uniform chain with
+//! N = 10 (n = 50) takes 8555 steps (1.6 s), relaxed 1305 (0.24 s): there
+//! the 48 right-hand sides of each difference Jacobian are nearly 90 % of
+//! the work, which an analytic [`StiffSystem::jacobian`] removes.
+//!
 //! # Use
 //!
 //! ```
