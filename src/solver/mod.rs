@@ -44,6 +44,9 @@
 //! The integrator is a plain value (a step-size memory, counters and a cache
 //! of step coefficients, all fixed-size): cheap to clone, serializable, and
 //! it allocates nothing while stepping.
+//!
+//! The landing model, whose stiffness switches with contact and friction,
+//! has its own integrator: RODAS4 in [`stiff`].
 
 mod etd;
 pub mod stiff;

@@ -251,8 +251,9 @@ impl Rodas4 {
     /// The last step lands on `end` (`*t == end` on return), never beyond
     /// it: a remainder up to `LANDING_STRETCH` = 1.1 steps (and at most
     /// `max_step`) is taken in one step, one of up to two steps is split
-    /// into two equal halves, so the last step is never tiny. The step size is remembered across calls
-    /// (a step shortened to land does not shrink the memory).
+    /// into two equal halves, so the last step is never tiny. The step size
+    /// is remembered across calls (a step shortened to land does not shrink
+    /// the memory).
     ///
     /// Each step: `f`, `∂f/∂y` and `∂f/∂t` at the step's start (from
     /// [`StiffSystem::jacobian`] and [`StiffSystem::time_derivative`] or by
@@ -262,8 +263,9 @@ impl Rodas4 {
     /// after every accepted step.
     ///
     /// Step-size control, with `err` the weighted RMS norm of `u₆`
-    /// (`sc_i = atol_i + rtol · max(|y₀,i|, |y₁,i|)`, HNW I Eq. 4.11) and a
-    /// step accepted when `err ≤ 1`:
+    /// (`sc_i = atol_i + rtol_i · max(|y₀,i|, |y₁,i|)`, HNW I Eq. 4.11, the
+    /// tolerances times the system's per-component factors) and a step
+    /// accepted when `err ≤ 1`:
     /// - accepted: `h_new = h · clamp(min(q₁, q₂), 0.2, 6)`,
     ///   `q₁ = 0.9 err^(-1/4)` (HNW I Eq. 4.13) and the predictive
     ///   (Gustafsson) factor `q₂ = q₁ (h/h_prev)(err_prev/err)^(1/4)` (K.
