@@ -297,17 +297,18 @@ fn quadrature_states_are_integrated_alike_with_fewer_right_hand_sides() {
 
 // ---------------------------------------------------------------- penalty contact
 
-/// Energy drift relative to the drop energy over 5 bounces in 5 s: measured
-/// 1.5 to 2.7 times the tolerance from 1e-4 to 1e-10 (the error of each
+/// Energy drift relative to the drop energy over 6 bounces in 5 s: measured
+/// 1.1 to 3.6 times the tolerance from 1e-4 to 1e-10 (the error of each
 /// impact adds up); 10 times bounds it.
 const BOUNCE_ENERGY_FACTOR: f64 = 10.0;
-/// Step budget for 5 s of bouncing at 2000 rad/s contact: measured 650 to
-/// 2200 accepted steps from 1e-4 to 1e-10; a stalling integrator at each
+/// Step budget for 5 s of bouncing at 2000 rad/s contact: measured 218 to
+/// 1741 accepted steps from 1e-4 to 1e-10; a stalling integrator at each
 /// contact onset would take orders of magnitude more.
 const BOUNCE_MAX_STEPS: u64 = 5000;
 /// Rejections per touchdown (approaching the kink, where the free-fall
 /// error is nil and the step grows until it crosses into contact, then
-/// resolving the contact, then the lift-off kink): measured 12 to 22.
+/// resolving the contact, then the lift-off kink): measured 18 (1e-4) to
+/// 29 (1e-10).
 const BOUNCE_MAX_REJECTIONS_PER_TOUCHDOWN: u64 = 40;
 
 /// Tracks the largest energy error and counts touchdowns over accepted
@@ -377,8 +378,9 @@ fn bouncing_mass_conserves_energy_through_contacts_without_stalling() {
 /// and re-stick): measured 1100 to 8700 accepted steps from 1e-4 to 1e-8,
 /// about 100 per cycle at 1e-6.
 const STICK_SLIP_MAX_STEPS: u64 = 20_000;
-/// Rejections as a fraction of accepted steps: measured 6 % (1e-8) to 30 %
-/// (1e-4, where each breakaway and re-stick is crossed with long steps).
+/// Rejections as a fraction of accepted steps: measured 6 % (1e-8), 16 %
+/// (1e-6) and 30 % (1e-4, where each breakaway and re-stick is crossed
+/// with long steps).
 const STICK_SLIP_MAX_REJECTED_FRACTION: f64 = 0.5;
 /// Breakaway: the largest spring force is LuGre's static force, a little
 /// below `μ_s F_n` = 70 N (measured 67.55 N: the bristles creep before the
@@ -485,7 +487,7 @@ fn lugre_block_sticks_and_slips_without_stalling() {
 /// 2 s: touchdown, bounce, the legs' 185 rad/s vibration dying out).
 const LANDER_MAX_STEPS: [(f64, u64); 2] = [(1e-6, 2000), (1e-8, 7000)];
 /// Rejections as a fraction of accepted steps (touchdown, lift-off and
-/// stick-slip kinks): measured 17 %.
+/// stick-slip kinks): measured 17 % at 1e-6 and 7 % at 1e-8.
 const LANDER_MAX_REJECTED_FRACTION: f64 = 0.3;
 /// At rest the normal forces carry the weight; the remaining vibration at
 /// 5 s is far below this fraction of it.
