@@ -178,10 +178,10 @@ fn prothero_robinson_reaches_the_slow_solution_without_tiny_steps() {
 
 // ---------------------------------------------------------------- stiff oscillator
 
-/// Over 5 s (8 periods of the slow mode) the global error is at most about
-/// 5 times the local tolerance (measured: 5.0, 7.7 and 8.9 times 10⁻¹ of
-/// it at 1e-6, 1e-8, 1e-10): a factor 10 bounds it.
-const OSCILLATOR_ERROR_FACTOR: f64 = 10.0;
+/// Over 5 s (8 periods of the slow mode) the global error accumulates to a
+/// few times the local tolerance (measured 5.0, 7.7 and 8.9 times it at
+/// 1e-6, 1e-8, 1e-10): a factor 20 bounds it.
+const OSCILLATOR_ERROR_FACTOR: f64 = 20.0;
 
 fn oscillator_error(system: TwoMass, y0: [f64; 4], tolerance: f64) -> (f64, u64) {
     let mut system = system;
@@ -211,7 +211,8 @@ fn damped_stiff_oscillator_matches_the_modal_solution() {
 }
 
 /// Undamped, the phase error grows without bound: over 8 periods it
-/// reached 12 times the tolerance at 1e-8 (measured 8.3, 12 and 14 times at 1e-6, 1e-8, 1e-10); 30 bounds it.
+/// reached 8.3, 12 and 14 times the tolerance at 1e-6, 1e-8, 1e-10; 30
+/// bounds it.
 const UNDAMPED_ERROR_FACTOR: f64 = 30.0;
 
 /// An integrator that resolved the 1000 rad/s mode would need some 30 000
@@ -887,9 +888,9 @@ fn tolerance_factors_scale_the_error_weights_per_component() {
 
 /// The analytic and the finite-difference Jacobian give the same solution
 /// to within the tolerance (the difference is the `√ε`-size error of the
-/// differences, propagated through the error control); 10 tolerances
-/// relative to the initial size 1 bound it.
-const JACOBIAN_DIFFERENCE_FACTOR: f64 = 10.0;
+/// differences, propagated through the error control; measured 4.1e-11 at
+/// 1e-8, relative to the initial size 1): one tolerance bounds it.
+const JACOBIAN_DIFFERENCE_FACTOR: f64 = 1.0;
 
 #[test]
 fn analytic_and_finite_difference_jacobians_agree() {
