@@ -89,36 +89,14 @@ const PROTHERO_ROBINSON_START: f64 = 1.0;
 /// accepted steps; resolving the stiff mode would take 10⁷.
 const PROTHERO_ROBINSON_MAX_STEPS: u64 = 200;
 
-/// Records the shortest accepted step after a start time and the number of
-/// calls.
-#[derive(Default)]
-struct StepLog {
-    after: f64,
-    shortest: f64,
-    calls: u64,
-    last_t: f64,
-}
-
-/// A system with a [`StepLog`] in its accepted-step hook.
-struct Logged<S> {
+/// `system` with `hook` called after each of its accepted steps; everything
+/// else delegated.
+struct Observed<S, H> {
     system: S,
-    log: StepLog,
+    hook: H,
 }
 
-impl<S> Logged<S> {
-    fn new(system: S, after: f64) -> Self {
-        Logged {
-            system,
-            log: StepLog {
-                after,
-                shortest: f64::INFINITY,
-                ..StepLog::default()
-            },
-        }
-    }
-}
-
-impl<S: StiffSystem> StiffSystem for Logged<S> {
+impl<S: StiffSystem, H: FnMut(&AcceptedStep<'_>)> StiffSystem for Observed<S, H> {
     type Error = S::Error;
     fn dimension(&self) -> usize {
         self.system.dimension()
@@ -132,6 +110,9 @@ impl<S: StiffSystem> StiffSystem for Logged<S> {
     fn time_derivative(&mut self, t: f64, y: &[f64], dfdt: &mut [f64]) -> Result<bool, S::Error> {
         self.system.time_derivative(t, y, dfdt)
     }
+    fn quadrature_states(&self) -> usize {
+        self.system.quadrature_states()
+    }
     fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
         self.system.absolute_tolerance_factors(factors);
     }
@@ -139,13 +120,7 @@ impl<S: StiffSystem> StiffSystem for Logged<S> {
         self.system.relative_tolerance_factors(factors);
     }
     fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), S::Error> {
-        assert_eq!(step.t_start, self.log.last_t, "steps follow each other");
-        assert!(step.t > step.t_start);
-        self.log.last_t = step.t;
-        self.log.calls += 1;
-        if step.t_start > self.log.after {
-            self.log.shortest = self.log.shortest.min(step.t - step.t_start);
-        }
+        (self.hook)(step);
         self.system.accepted_step(step)
     }
 }
@@ -153,7 +128,19 @@ impl<S: StiffSystem> StiffSystem for Logged<S> {
 #[test]
 fn prothero_robinson_reaches_the_slow_solution_without_tiny_steps() {
     for tolerance in [1e-4, 1e-6, 1e-8] {
-        let mut system = Logged::new(ProtheroRobinson { lambda: -1e6 }, PROTHERO_ROBINSON_START);
+        let (mut shortest, mut calls, mut last_t) = (f64::INFINITY, 0u64, 0.0);
+        let mut system = Observed {
+            system: ProtheroRobinson { lambda: -1e6 },
+            hook: |step: &AcceptedStep<'_>| {
+                assert_eq!(step.t_start, last_t, "steps follow each other");
+                assert!(step.t > step.t_start);
+                last_t = step.t;
+                calls += 1;
+                if step.t_start > PROTHERO_ROBINSON_START {
+                    shortest = shortest.min(step.t - step.t_start);
+                }
+            },
+        };
         let mut rodas = integrator(&system, tolerance);
         let (mut t, mut y) = (0.0, [0.0]);
         rodas.advance_to(&mut system, &mut t, &mut y, 10.0).unwrap();
@@ -163,12 +150,11 @@ fn prothero_robinson_reaches_the_slow_solution_without_tiny_steps() {
             "tolerance {tolerance:e}: error {error:e}"
         );
         assert!(
-            system.log.shortest > PROTHERO_ROBINSON_MIN_STEP,
-            "tolerance {tolerance:e}: shortest step {:e}",
-            system.log.shortest
+            shortest > PROTHERO_ROBINSON_MIN_STEP,
+            "tolerance {tolerance:e}: shortest step {shortest:e}"
         );
         let steps = rodas.stats().accepted_steps;
-        assert_eq!(system.log.calls, steps);
+        assert_eq!(calls, steps);
         assert!(
             steps < PROTHERO_ROBINSON_MAX_STEPS,
             "tolerance {tolerance:e}: {steps} steps"
@@ -312,64 +298,40 @@ const BOUNCE_MAX_STEPS: u64 = 5000;
 /// 29 (1e-10).
 const BOUNCE_MAX_REJECTIONS_PER_TOUCHDOWN: u64 = 40;
 
-/// Tracks the largest energy error and counts touchdowns over accepted
-/// steps.
-struct EnergyWatch {
-    bouncer: Bouncer,
-    initial: f64,
-    worst: f64,
-    touchdowns: u32,
-}
-
-impl StiffSystem for EnergyWatch {
-    type Error = Infallible;
-    fn dimension(&self) -> usize {
-        2
-    }
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
-        self.bouncer.rhs(t, y, dy)
-    }
-    fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), Infallible> {
-        self.worst = self
-            .worst
-            .max((self.bouncer.energy(step.y) - self.initial).abs());
-        if step.y_start[0] >= 0.0 && step.y[0] < 0.0 {
-            self.touchdowns += 1;
-        }
-        Ok(())
-    }
-}
-
 #[test]
 fn bouncing_mass_conserves_energy_through_contacts_without_stalling() {
     for tolerance in [1e-4, 1e-6, 1e-8, 1e-10] {
         let bouncer = Bouncer::FOOT;
         let y0 = [1.0, 0.0];
         let initial = bouncer.energy(&y0);
-        let mut system = EnergyWatch {
-            bouncer,
-            initial,
-            worst: 0.0,
-            touchdowns: 0,
+        // The largest energy error and the touchdowns over accepted steps.
+        let (mut worst, mut touchdowns) = (0.0f64, 0u32);
+        let mut system = Observed {
+            system: Bouncer::FOOT,
+            hook: |step: &AcceptedStep<'_>| {
+                worst = worst.max((bouncer.energy(step.y) - initial).abs());
+                if step.y_start[0] >= 0.0 && step.y[0] < 0.0 {
+                    touchdowns += 1;
+                }
+            },
         };
         let mut rodas = integrator(&system, tolerance);
         let (mut t, mut y) = (0.0, y0);
         rodas.advance_to(&mut system, &mut t, &mut y, 5.0).unwrap();
         let stats = rodas.stats();
-        let drift = system.worst / initial;
+        let drift = worst / initial;
         assert!(
             drift < BOUNCE_ENERGY_FACTOR * tolerance,
             "tolerance {tolerance:e}: energy drift {drift:e}"
         );
         assert!(stats.accepted_steps < BOUNCE_MAX_STEPS, "{stats:?}");
         assert!(
-            stats.rejected_steps
-                < BOUNCE_MAX_REJECTIONS_PER_TOUCHDOWN * u64::from(system.touchdowns),
+            stats.rejected_steps < BOUNCE_MAX_REJECTIONS_PER_TOUCHDOWN * u64::from(touchdowns),
             "{stats:?}"
         );
         // From 1 m a fall takes √(2/g) = 0.45 s and a bounce 0.90 s (the
         // contact lasts π/2000 s): touchdowns near 0.45, 1.35, …, 4.97 s.
-        assert_eq!(system.touchdowns, 6, "tolerance {tolerance:e}");
+        assert_eq!(touchdowns, 6, "tolerance {tolerance:e}");
     }
 }
 
@@ -394,76 +356,60 @@ const STICK_SLIP_POSITION_FACTOR: f64 = 10.0;
 /// far slower; the slides reach 0.8 m/s).
 const SLIDING_SPEED: f64 = 1e-2;
 
-/// Counts stick-slip cycles and the largest spring force over accepted
-/// steps.
-struct StickSlipWatch {
-    block: StickSlip,
-    sliding: bool,
+/// What a stick-slip run gives: the final state, the number of slides, the
+/// largest spring force \[N\], and the integrator.
+struct StickSlipRun {
+    y: [f64; 3],
     slides: u32,
     largest_pull: f64,
+    rodas: Rodas4,
 }
 
-impl StickSlipWatch {
-    fn new() -> Self {
-        StickSlipWatch {
-            block: StickSlip::FOOT,
-            sliding: false,
-            slides: 0,
-            largest_pull: 0.0,
-        }
-    }
-}
-
-impl StiffSystem for StickSlipWatch {
-    type Error = Infallible;
-    fn dimension(&self) -> usize {
-        3
-    }
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
-        self.block.rhs(t, y, dy)
-    }
-    fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
-        self.block.absolute_tolerance_factors(factors);
-    }
-    fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), Infallible> {
-        self.largest_pull = self
-            .largest_pull
-            .max(self.block.spring_force(step.t, step.y));
-        let sliding = step.y[1].abs() > SLIDING_SPEED;
-        if sliding && !self.sliding {
-            self.slides += 1;
-        }
-        self.sliding = sliding;
-        Ok(())
-    }
-}
-
-fn stick_slip_run(tolerance: f64) -> ([f64; 3], StickSlipWatch, Rodas4) {
-    let mut system = StickSlipWatch::new();
+fn stick_slip_run(tolerance: f64) -> StickSlipRun {
+    let block = StickSlip::FOOT;
+    // Slides begun and the largest spring force, over accepted steps.
+    let (mut sliding, mut slides, mut largest_pull) = (false, 0u32, 0.0f64);
+    let mut system = Observed {
+        system: block,
+        hook: |step: &AcceptedStep<'_>| {
+            largest_pull = largest_pull.max(block.spring_force(step.t, step.y));
+            let now = step.y[1].abs() > SLIDING_SPEED;
+            if now && !sliding {
+                slides += 1;
+            }
+            sliding = now;
+        },
+    };
     let mut rodas = integrator(&system, tolerance);
     let (mut t, mut y) = (0.0, [0.0; 3]);
     rodas.advance_to(&mut system, &mut t, &mut y, 5.0).unwrap();
-    (y, system, rodas)
+    StickSlipRun {
+        y,
+        slides,
+        largest_pull,
+        rodas,
+    }
 }
 
 #[test]
 fn lugre_block_sticks_and_slips_without_stalling() {
-    let (reference, ..) = stick_slip_run(1e-12);
+    let reference = stick_slip_run(1e-12).y;
+    let block = StickSlip::FOOT;
     for tolerance in [1e-4, 1e-6, 1e-8] {
-        let (y, watch, rodas) = stick_slip_run(tolerance);
-        let stats = rodas.stats();
+        let run = stick_slip_run(tolerance);
+        let stats = run.rodas.stats();
         // Loaded at k v_p = 100 N/s from rest, breaking away at 67.5 N every
         // 0.17 s or so after the first at 0.68 s.
         assert!(
-            watch.slides >= 20,
+            run.slides >= 20,
             "tolerance {tolerance:e}: {} slides",
-            watch.slides
+            run.slides
         );
-        let breakaway = watch.block.mu_static * watch.block.normal_force;
+        let breakaway = block.mu_static * block.normal_force;
         assert!(
-            (watch.largest_pull - breakaway).abs() < BREAKAWAY_RELATIVE_TOLERANCE * breakaway,
+            (run.largest_pull - breakaway).abs() < BREAKAWAY_RELATIVE_TOLERANCE * breakaway,
             "largest pull {} N",
-            watch.largest_pull
+            run.largest_pull
         );
         assert!(stats.accepted_steps < STICK_SLIP_MAX_STEPS, "{stats:?}");
         assert!(
@@ -472,7 +418,7 @@ fn lugre_block_sticks_and_slips_without_stalling() {
             "{stats:?}"
         );
         if tolerance <= 1e-6 {
-            let error = (y[0] - reference[0]).abs();
+            let error = (run.y[0] - reference[0]).abs();
             assert!(
                 error < STICK_SLIP_POSITION_FACTOR * tolerance,
                 "tolerance {tolerance:e}: position off by {error:e}"
@@ -540,53 +486,33 @@ fn miniature_landing_touches_down_and_settles_without_stalling() {
 /// the exact solution (measured 1.9 times, global error included); 10 bounds it.
 const DENSE_OUTPUT_FACTOR: f64 = 10.0;
 
-/// Checks each accepted step's dense output against [`Smooth::exact`].
-struct DenseCheck {
-    worst_midpoint: f64,
-    worst_end: f64,
-    out: [f64; 2],
-}
-
-impl StiffSystem for DenseCheck {
-    type Error = Infallible;
-    fn dimension(&self) -> usize {
-        2
-    }
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
-        Smooth.rhs(t, y, dy)
-    }
-    fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), Infallible> {
-        let middle = 0.5 * (step.t_start + step.t);
-        step.interpolate(middle, &mut self.out);
-        let error = max_abs_difference(&self.out, &Smooth::exact(middle));
-        self.worst_midpoint = self.worst_midpoint.max(error);
-        for (time, state) in [(step.t_start, step.y_start), (step.t, step.y)] {
-            step.interpolate(time, &mut self.out);
-            self.worst_end = self.worst_end.max(max_abs_difference(&self.out, state));
-        }
-        Ok(())
-    }
-}
-
 #[test]
 fn dense_output_is_accurate_inside_steps_and_exact_at_their_ends() {
     let tolerance = 1e-8;
-    let mut system = DenseCheck {
-        worst_midpoint: 0.0,
-        worst_end: 0.0,
-        out: [0.0; 2],
+    // Each accepted step's dense output against the exact solution.
+    let (mut worst_midpoint, mut worst_end, mut out) = (0.0f64, 0.0f64, [0.0; 2]);
+    let mut system = Observed {
+        system: Smooth,
+        hook: |step: &AcceptedStep<'_>| {
+            let middle = 0.5 * (step.t_start + step.t);
+            step.interpolate(middle, &mut out);
+            worst_midpoint = worst_midpoint.max(max_abs_difference(&out, &Smooth::exact(middle)));
+            for (time, state) in [(step.t_start, step.y_start), (step.t, step.y)] {
+                step.interpolate(time, &mut out);
+                worst_end = worst_end.max(max_abs_difference(&out, state));
+            }
+        },
     };
     let mut rodas = integrator(&system, tolerance);
     let (mut t, mut y) = (0.0, [1.0, 1.0]);
     rodas.advance_to(&mut system, &mut t, &mut y, 5.0).unwrap();
     assert!(
-        system.worst_midpoint < DENSE_OUTPUT_FACTOR * tolerance,
-        "midpoint error {:e}",
-        system.worst_midpoint
+        worst_midpoint < DENSE_OUTPUT_FACTOR * tolerance,
+        "midpoint error {worst_midpoint:e}"
     );
     // (1 − s) y₀ + s (y₁ + (1 − s)(…)) at s = 0 and s = (t − t₀)/(t − t₀) = 1
     // is exactly y₀ and y₁.
-    assert_eq!(system.worst_end, 0.0);
+    assert_eq!(worst_end, 0.0);
     // The last step is kept for interpolation after the advance.
     let last = rodas.last_step().expect("a step was taken");
     assert_eq!(last.t, 5.0);
@@ -936,46 +862,28 @@ const TOUCHDOWN_TIME_TOLERANCE: f64 = 1e-12;
 /// with short steps); 1e-8 s bounds it.
 const LIFT_OFF_TIME_TOLERANCE: f64 = 1e-8;
 
-/// Records the crossings of `y = 0` (touchdowns and lift-offs).
-struct Crossings {
-    bouncer: Bouncer,
-    times: Vec<f64>,
-    scratch: [f64; 2],
-}
-
-impl StiffSystem for Crossings {
-    type Error = Infallible;
-    fn dimension(&self) -> usize {
-        2
-    }
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
-        self.bouncer.rhs(t, y, dy)
-    }
-    fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), Infallible> {
-        if let Some(time) = step.first_crossing(|y| y[0], &mut self.scratch) {
-            assert!(time > step.t_start && time <= step.t);
-            self.times.push(time);
-        }
-        Ok(())
-    }
-}
-
 #[test]
 fn touchdowns_and_lift_offs_are_located_between_steps() {
     let bouncer = Bouncer::FOOT;
-    let mut system = Crossings {
-        bouncer: Bouncer::FOOT,
-        times: Vec::with_capacity(16),
-        scratch: [0.0; 2],
+    // The crossings of y = 0 (touchdowns and lift-offs).
+    let (mut times, mut scratch) = (Vec::with_capacity(16), [0.0; 2]);
+    let mut system = Observed {
+        system: Bouncer::FOOT,
+        hook: |step: &AcceptedStep<'_>| {
+            if let Some(time) = step.first_crossing(|y| y[0], &mut scratch) {
+                assert!(time > step.t_start && time <= step.t);
+                times.push(time);
+            }
+        },
     };
     let mut rodas = integrator(&system, 1e-6);
     let (mut t, mut y) = (0.0, [1.0, 0.0]);
     rodas.advance_to(&mut system, &mut t, &mut y, 5.0).unwrap();
     // Six contacts, each entered and left once before 5 s.
-    assert_eq!(system.times.len(), 12, "{:?}", system.times);
+    assert_eq!(times.len(), 12, "{times:?}");
     let g = problems::G;
     let touchdown = (2.0 / g).sqrt();
-    let error = system.times[0] - touchdown;
+    let error = times[0] - touchdown;
     assert!(
         error.abs() < TOUCHDOWN_TIME_TOLERANCE,
         "touchdown off by {error:e} s"
@@ -985,7 +893,7 @@ fn touchdowns_and_lift_offs_are_located_between_steps() {
     let omega = bouncer.stiffness_per_mass.sqrt();
     let impact_speed = g * touchdown;
     let contact = (std::f64::consts::PI + 2.0 * (g / (omega * impact_speed)).atan()) / omega;
-    let error = system.times[1] - (touchdown + contact);
+    let error = times[1] - (touchdown + contact);
     assert!(
         error.abs() < LIFT_OFF_TIME_TOLERANCE,
         "lift-off off by {error:e} s"
