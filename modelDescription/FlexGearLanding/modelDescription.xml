@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexGearLanding" guid="{9fab1339-9b6e-d879-2f80-d06f9038e310}" description="Touchdown and levelling of a VTOL UAV on a rolling, heaving deck: free fuselage, compliant legs as pseudo-rigid-body chains (PRB 3R or Hencky), penalty contact with LuGre friction, belt-driven levelling, landing loads, slide and tip-over margin" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexGearLanding" guid="{34990ea2-b7aa-389e-6a8c-b3bed876c380}" description="Touchdown and levelling of a VTOL UAV on a rolling, heaving deck: free fuselage, compliant legs as pseudo-rigid-body chains (PRB 3R or Hencky), penalty contact with LuGre friction, belt-driven levelling, landing loads, slide and tip-over margin" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FlexGearLanding" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -312,7 +312,7 @@
     <ScalarVariable name="footR.slipVelocity" valueReference="313" description="Velocity of the right foot&apos;s contact point along the deck, relative to the deck" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="footR.inContact" valueReference="314" description="The right foot touches the deck" causality="output" variability="continuous">
+    <ScalarVariable name="footR.inContact" valueReference="314" description="The right foot touches the deck" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="footR.position.x" valueReference="315" description="Horizontal position of the right foot&apos;s centre" causality="output" variability="continuous">
@@ -333,7 +333,7 @@
     <ScalarVariable name="footL.slipVelocity" valueReference="323" description="Velocity of the left foot&apos;s contact point along the deck, relative to the deck" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="footL.inContact" valueReference="324" description="The left foot touches the deck" causality="output" variability="continuous">
+    <ScalarVariable name="footL.inContact" valueReference="324" description="The left foot touches the deck" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="footL.position.x" valueReference="325" description="Horizontal position of the left foot&apos;s centre" causality="output" variability="continuous">
@@ -444,7 +444,7 @@
     <ScalarVariable name="landing.maxRollError" valueReference="385" description="Largest |theta - theta_d| since the first touchdown" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="landing.tippedOver" valueReference="386" description="Latched: |theta - phi| exceeded 60 deg or the fuselage touched the deck" causality="output" variability="continuous">
+    <ScalarVariable name="landing.tippedOver" valueReference="386" description="Latched: |theta - phi| exceeded 60 deg or the fuselage touched the deck" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="gear.totalInertia" valueReference="500" description="Roll inertia J about C of fuselage, stubs, straight legs and feet (the controller&apos;s inertia)" causality="calculatedParameter" variability="fixed" initial="calculated">

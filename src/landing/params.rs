@@ -306,25 +306,11 @@ impl ChainParams {
 }
 
 impl FrictionParams {
-    /// `0 < μ_c <= μ_s` unless both are 0; `v_s, σ₀ > 0`; `σ₁, σ₂ >= 0`.
-    pub fn validate(&self) -> Result<(), ParamError> {
+    /// Each value on its own: `μ_s, μ_c >= 0`; `v_s, σ₀ > 0`; `σ₁, σ₂ >= 0`.
+    pub fn validate_values(&self) -> Result<(), ParamError> {
         use Rule::*;
         check("friction.static", self.static_coefficient, NonNegative)?;
         check("friction.coulomb", self.coulomb, NonNegative)?;
-        if self.coulomb > self.static_coefficient {
-            return Err(ParamError {
-                name: "friction.coulomb",
-                rule: AtMost("friction.static"),
-                value: self.coulomb,
-            });
-        }
-        if self.is_on() && self.coulomb == 0.0 {
-            return Err(ParamError {
-                name: "friction.coulomb",
-                rule: PositiveUnless(FRICTION_OFF),
-                value: self.coulomb,
-            });
-        }
         check(
             "friction.stribeckVelocity",
             self.stribeck_velocity,
@@ -334,11 +320,51 @@ impl FrictionParams {
         check("friction.sigma1", self.sigma1, NonNegative)?;
         check("friction.sigma2", self.sigma2, NonNegative)
     }
+
+    /// The two coefficients together: `0 < μ_c <= μ_s` unless both are 0.
+    pub fn validate_relations(&self) -> Result<(), ParamError> {
+        if self.coulomb > self.static_coefficient {
+            return Err(ParamError {
+                name: "friction.coulomb",
+                rule: Rule::AtMost("friction.static"),
+                value: self.coulomb,
+            });
+        }
+        if self.is_on() && self.coulomb == 0.0 {
+            return Err(ParamError {
+                name: "friction.coulomb",
+                rule: Rule::PositiveUnless(FRICTION_OFF),
+                value: self.coulomb,
+            });
+        }
+        Ok(())
+    }
+
+    /// [`Self::validate_values`], then [`Self::validate_relations`].
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.validate_values()?;
+        self.validate_relations()
+    }
 }
 
 impl LandingParams {
-    /// Checks every rule; the first broken one is returned.
+    /// Checks every rule; the first broken one is returned: first every
+    /// value on its own ([`Self::validate_values`]), then the rules that
+    /// relate two parameters ([`Self::validate_relations`]).
     pub fn validate(&self) -> Result<(), ParamError> {
+        self.validate_values()?;
+        self.validate_relations()
+    }
+
+    /// The rules that relate two parameters (the friction coefficients):
+    /// an FMU checks them when initialization ends, so that parameters can
+    /// be set in any order.
+    pub fn validate_relations(&self) -> Result<(), ParamError> {
+        self.friction.validate_relations()
+    }
+
+    /// Every rule of a single value.
+    pub fn validate_values(&self) -> Result<(), ParamError> {
         use Rule::*;
         self.fuselage.validate()?;
         self.leg.validate()?;
@@ -349,7 +375,7 @@ impl LandingParams {
         check("contact.stiffness", c.stiffness, Positive)?;
         check("contact.damping", c.damping, NonNegative)?;
         check("contact.transitionDepth", c.transition_depth, Positive)?;
-        self.friction.validate()?;
+        self.friction.validate_values()?;
         check(
             "vehicle.thrustRatio",
             self.vehicle.thrust_ratio,

@@ -15,116 +15,20 @@ use FlexGear::FlexGearFmu;
 
 type Session = session::Session<FlexGearFmu>;
 
-/// The value-reference blocks of the table (its module documentation):
-/// parameters below 100, inputs from 100, outputs from 200, calculated
-/// parameters from 300.
-const FIRST_INPUT: u32 = 100;
-const FIRST_OUTPUT: u32 = 200;
-const FIRST_CALCULATED: u32 = 300;
-
+/// The table passes the checks of every FMU, with the value-reference blocks
+/// of its module documentation: parameters below 100, inputs from 100,
+/// outputs from 200, calculated parameters from 300.
 #[test]
-fn value_references_lie_in_the_block_of_their_causality() {
-    for v in VARIABLES {
-        let block = match v.vr {
-            r if r < FIRST_INPUT => Causality::Parameter,
-            r if r < FIRST_OUTPUT => Causality::Input,
-            r if r < FIRST_CALCULATED => Causality::Output,
-            _ => Causality::CalculatedParameter,
-        };
-        assert_eq!(v.causality, block, "{} (vr {})", v.name, v.vr);
-    }
-}
-
-#[test]
-fn names_and_value_references_are_unique_and_sorted() {
-    let names: HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
-    assert_eq!(names.len(), VARIABLES.len(), "duplicate names");
-    assert!(
-        VARIABLES.windows(2).all(|w| w[0].vr < w[1].vr),
-        "value references not strictly increasing"
+fn the_table_follows_fmi_2_and_its_blocks() {
+    fmi2_testing::table_checks::check_table(
+        &MODEL_INFO,
+        &[
+            (0, Causality::Parameter),
+            (100, Causality::Input),
+            (200, Causality::Output),
+            (300, Causality::CalculatedParameter),
+        ],
     );
-}
-
-/// FMI 2.0 §2.2.7, the table of legal combinations of causality and
-/// variability, written out here independently of the generic layer.
-fn legal(c: Causality, v: Variability) -> bool {
-    use Causality::*;
-    use Variability::*;
-    matches!(
-        (c, v),
-        (Parameter, Fixed | Tunable)
-            | (CalculatedParameter, Fixed | Tunable)
-            | (Input, Discrete | Continuous)
-            | (Output, Constant | Discrete | Continuous)
-            | (Local, _)
-            | (Independent, Continuous)
-    )
-}
-
-#[test]
-fn causality_variability_initial_and_start_follow_fmi_2() {
-    for v in VARIABLES {
-        assert!(
-            legal(v.causality, v.variability),
-            "{}: {:?}/{:?}",
-            v.name,
-            v.causality,
-            v.variability
-        );
-        match v.causality {
-            // Parameters: initial exact, with a start value.
-            Causality::Parameter => {
-                assert_eq!(v.initial, Some(Initial::Exact), "{}", v.name);
-                assert!(v.start.is_some(), "{} needs a start value", v.name);
-            }
-            // Inputs need a start value; initial is not given.
-            Causality::Input => {
-                assert!(v.start.is_some() && v.initial.is_none(), "{}", v.name);
-            }
-            // Computed quantities: initial calculated (explicit or default), no start.
-            Causality::CalculatedParameter | Causality::Output => {
-                assert!(
-                    matches!(v.initial, None | Some(Initial::Calculated)),
-                    "{}",
-                    v.name
-                );
-                assert!(v.start.is_none(), "{} must not have a start value", v.name);
-            }
-            _ => panic!("{}: FlexGear has no {:?} variables", v.name, v.causality),
-        }
-        assert!(!v.description.is_empty(), "{} needs a description", v.name);
-    }
-}
-
-#[test]
-fn every_unit_and_display_unit_is_defined() {
-    for v in VARIABLES {
-        if let Kind::Real {
-            unit, display_unit, ..
-        } = v.kind
-        {
-            let unit = unit.unwrap_or_else(|| panic!("{} has no unit", v.name));
-            let def = MODEL_INFO
-                .units
-                .iter()
-                .find(|u| u.name == unit)
-                .unwrap_or_else(|| panic!("{}: unit {unit} undefined", v.name));
-            if let Some(d) = display_unit {
-                assert!(
-                    def.display_units.iter().any(|x| x.name == d),
-                    "{}: display unit {d} not under {unit}",
-                    v.name
-                );
-            }
-        }
-        if let Kind::Enumeration { type_name } = v.kind {
-            assert!(
-                MODEL_INFO.enumerations.iter().any(|t| t.name == type_name),
-                "{}",
-                v.name
-            );
-        }
-    }
 }
 
 /// The parameters docs/FMU.md §4 makes tunable (all others are fixed).

@@ -3,10 +3,11 @@
 //! rows of [`crate::variables`].
 //!
 //! - Parameters are checked value by value when set (the table's `min`/`max`
-//!   in the layer, each rule of [`LandingParams::validate`] here). Rules
-//!   that relate two parameters (`friction.coulomb <= friction.static`,
-//!   friction on or off) are checked at `fmi2ExitInitializationMode`, so an
-//!   importer may set the parameters in any order (docs/FMU.md §3).
+//!   in the layer, [`LandingParams::validate_values`] here). The rules that
+//!   relate two parameters ([`LandingParams::validate_relations`]:
+//!   `friction.coulomb <= friction.static`, friction on or off) are checked
+//!   at `fmi2ExitInitializationMode`, so an importer may set the parameters
+//!   in any order (docs/FMU.md §3).
 //! - The gear is placed at `fmi2ExitInitializationMode`, from the deck
 //!   inputs in force then (docs/LANDING.md §5).
 //! - The outputs are computed once per state, after every change (a step,
@@ -18,7 +19,7 @@ use flexgear::landing::{
     LandingInputs, LandingMetrics, LandingOutputs, LandingParams, LandingSimulation,
     LandingSnapshot,
 };
-use flexgear::model::params::{ParamError, Rule};
+use flexgear::model::params::ParamError;
 use flexgear::model::Ramp;
 use flexgear::solver::stiff::StepMemory;
 use fmi2_export::fmu_state::{Decoder, Encoder};
@@ -52,9 +53,12 @@ pub struct FlexGearLandingFmu {
     observed: Result<Observed, String>,
 }
 
-/// The part of the FMU state that is not a parameter.
+/// The part of the FMU state that is not a parameter: the running
+/// simulation, with the parameters it runs on (the last consistent set,
+/// which differs from the table's while a two-parameter rule is pending).
 #[derive(Serialize, Deserialize)]
 struct DynamicState {
+    running: LandingParams,
     time: f64,
     state: Vec<f64>,
     inputs: LandingInputs,
@@ -65,12 +69,6 @@ struct DynamicState {
 
 fn error(e: impl std::fmt::Display) -> ModelError {
     ModelError::new(e.to_string())
-}
-
-/// A rule that relates two parameters: checked at
-/// `fmi2ExitInitializationMode`, not at each set.
-fn relates_two_parameters(rule: Rule) -> bool {
-    matches!(rule, Rule::AtMost(_) | Rule::PositiveUnless(_))
 }
 
 /// Whether `a` and `b` differ only in the parameters that are tunable
@@ -124,11 +122,8 @@ impl FlexGearLandingFmu {
     ) -> Result<(), ModelError> {
         let mut params = self.params;
         change(&mut params);
-        self.inconsistent = match params.validate() {
-            Ok(()) => None,
-            Err(e) if relates_two_parameters(e.rule) => Some(e),
-            Err(e) => return Err(error(e)),
-        };
+        params.validate_values().map_err(error)?;
+        self.inconsistent = params.validate_relations().err();
         if self.inconsistent.is_none() {
             if only_tunables_differ(self.sim.params(), &params) {
                 self.sim.set_controller(params.controller).map_err(error)?;
@@ -282,7 +277,7 @@ impl Fmi2Model for FlexGearLandingFmu {
 
     fn serialize_state(&self, e: &mut Encoder<'_>) {
         let LandingSnapshot {
-            params: _,
+            params: running,
             time,
             state,
             inputs,
@@ -291,6 +286,7 @@ impl Fmi2Model for FlexGearLandingFmu {
             metrics,
         } = self.sim.snapshot();
         let dynamic = DynamicState {
+            running,
             time,
             state,
             inputs,
@@ -307,7 +303,8 @@ impl Fmi2Model for FlexGearLandingFmu {
         let bytes = d.bytes()?;
         let dynamic: DynamicState = postcard::from_bytes(bytes)
             .map_err(|e| ModelError::new(format!("serialized FMU state malformed: {e}")))?;
-        let expected = self.sim.state().len();
+        let running = LandingSimulation::new(dynamic.running, dynamic.time).map_err(error)?;
+        let expected = running.state().len();
         if dynamic.state.len() != expected {
             return Err(ModelError::new(format!(
                 "serialized FMU state malformed: {} states for a model of {expected}",
@@ -315,7 +312,7 @@ impl Fmi2Model for FlexGearLandingFmu {
             )));
         }
         self.sim = LandingSimulation::from_snapshot(LandingSnapshot {
-            params: self.params,
+            params: dynamic.running,
             time: dynamic.time,
             state: dynamic.state,
             inputs: dynamic.inputs,

@@ -135,7 +135,7 @@ macro_rules! __table_variable {
         $crate::variable::Variable::output($vr, $name, $desc, $kind)
     };
     ($vr:literal, boolean_output($name:literal, $desc:literal, $($path:tt)+)) => {
-        $crate::variable::Variable::output($vr, $name, $desc, $crate::variable::Kind::Boolean)
+        $crate::variable::Variable::discrete_output($vr, $name, $desc, $crate::variable::Kind::Boolean)
     };
     ($vr:literal, calculated($name:literal, $desc:literal, $kind:expr, $get:expr)) => {
         $crate::variable::Variable::calculated($vr, $name, $desc, $kind)

@@ -177,6 +177,12 @@ impl Variable {
         Variable::row(vr, name, description, kind, Causality::Output, Variability::Continuous)
     }
 
+    /// A discrete output (a Boolean or Integer: FMI 2.0 §2.2.7 allows
+    /// `continuous` for Reals only).
+    pub const fn discrete_output(vr: ValueReference, name: &'static str, description: &'static str, kind: Kind) -> Variable {
+        Variable::row(vr, name, description, kind, Causality::Output, Variability::Discrete)
+    }
+
     /// A fixed calculated parameter (`initial="calculated"`, no start).
     pub const fn calculated(vr: ValueReference, name: &'static str, description: &'static str, kind: Kind) -> Variable {
         let row = Variable::row(vr, name, description, kind, Causality::CalculatedParameter, Variability::Fixed);

@@ -8,6 +8,7 @@
 //! - [`session`]: one instance behind the generic C entry points, in process;
 //! - [`counting_allocator`]: a global allocator that counts allocations, for
 //!   the tests that prove a hot path allocates nothing;
+//! - [`table_checks`]: what every FMU's variable table must pass;
 //! - [`cpu_time`]: process CPU time and the least disturbed of several runs,
 //!   for the benchmarks of every crate.
 
@@ -17,3 +18,4 @@ pub mod cpu_time;
 pub mod log_capture;
 #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
 pub mod session;
+pub mod table_checks;
