@@ -37,3 +37,49 @@ def flexgear(flexgear_path: Path):
     unzipdir = fresh_extraction(flexgear_path)
     yield Fmu(flexgear_path, unzipdir)
     shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+# FlexGearLanding.fmu's modelDescription.xml does not pass fmpy's checks yet (three Boolean outputs
+# declared variability="continuous", which FMI 2.0 allows for Real variables only);
+# test_landing_model_description.py::test_fmpy_validation_finds_no_problem reports that as a strict
+# xfail. The other landing tests read the description without fmpy's validation so that they
+# still drive the binary; they do not depend on the refused attribute.
+LANDING_VALIDATES = False
+
+
+@pytest.fixture(scope="session")
+def landing_path() -> Path:
+    """The packaged FlexGearLanding.fmu."""
+    return _required_fmu("FlexGearLanding")
+
+
+@pytest.fixture(scope="session")
+def landing(landing_path: Path):
+    """FlexGearLanding.fmu, extracted once for the session, with its model description."""
+    unzipdir = fresh_extraction(landing_path)
+    yield Fmu(landing_path, unzipdir, validate=LANDING_VALIDATES)
+    shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+# The gear FMUs for the tests that hold for every FMU of the project (docs/FMU.md §1-§3) and are
+# parametrized over them: (model name, fmpy validation on read).
+GEAR_FMUS = [("FlexGear", True), ("FlexGearLanding", LANDING_VALIDATES)]
+
+
+@pytest.fixture(scope="session", params=[name for name, _ in GEAR_FMUS])
+def gear_fmu_path(request) -> Path:
+    """Each packaged gear FMU in turn."""
+    return _required_fmu(request.param)
+
+
+@pytest.fixture(scope="session")
+def gear_fmu_validates(gear_fmu_path: Path) -> bool:
+    return dict(GEAR_FMUS)[gear_fmu_path.stem]
+
+
+@pytest.fixture(scope="session")
+def gear_fmu(gear_fmu_path: Path, gear_fmu_validates: bool):
+    """Each gear FMU in turn, extracted once for the session."""
+    unzipdir = fresh_extraction(gear_fmu_path)
+    yield Fmu(gear_fmu_path, unzipdir, validate=gear_fmu_validates)
+    shutil.rmtree(unzipdir, ignore_errors=True)

@@ -118,9 +118,12 @@ def call_status(function, *args) -> int:
 class Fmu:
     """An extracted FMU plus its model description: the factory for instances."""
 
-    def __init__(self, fmu_path: str | os.PathLike, unzipdir: str | None = None) -> None:
+    def __init__(self, fmu_path: str | os.PathLike, unzipdir: str | None = None, validate: bool = True) -> None:
+        """`validate=False` reads a description that fmpy's checks refuse (the test of the model
+        description reports those problems; the other tests can still drive the binary)."""
         self.path = os.fspath(fmu_path)
-        self.description = read_model_description(self.path)
+        self.validate = validate
+        self.description = read_model_description(self.path, validate=validate)
         self.unzipdir = os.fspath(unzipdir or extract(self.path))
         self.variables = {v.name: v for v in self.description.modelVariables}
 

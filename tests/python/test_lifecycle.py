@@ -1,4 +1,5 @@
-"""Many instances: 1000 load/instantiate/free/unload cycles, and instances stepped in parallel threads."""
+"""Many instances: 1000 load/instantiate/free/unload cycles, and instances stepped in parallel threads,
+for each gear FMU (FlexGear.fmu, FlexGearLanding.fmu; docs/FMU.md §3)."""
 
 import gc
 import shutil
@@ -30,10 +31,10 @@ def mapped(path: str) -> bool:
 
 
 @pytest.fixture
-def private_copy(flexgear_path):
-    """FlexGear.fmu extracted into a directory no other test loads from."""
-    unzipdir = fresh_extraction(flexgear_path)
-    yield Fmu(flexgear_path, unzipdir)
+def private_copy(gear_fmu_path, gear_fmu_validates):
+    """The gear FMU extracted into a directory no other test loads from."""
+    unzipdir = fresh_extraction(gear_fmu_path)
+    yield Fmu(gear_fmu_path, unzipdir, validate=gear_fmu_validates)
     shutil.rmtree(unzipdir, ignore_errors=True)
 
 
@@ -51,7 +52,8 @@ def one_cycle(fmu: Fmu, log: CapturedLog) -> float:
 
 
 def test_thousand_load_instantiate_free_unload_cycles(private_copy):
-    library = f"{private_copy.unzipdir}/binaries/linux64/FlexGear.so"
+    identifier = private_copy.description.coSimulation.modelIdentifier
+    library = f"{private_copy.unzipdir}/binaries/linux64/{identifier}.so"
     log = CapturedLog()
     rolls = [one_cycle(private_copy, log) for _ in range(WARM_UP_CYCLES)]
     gc.collect()
@@ -72,7 +74,8 @@ RECORDED = ["fuselage.roll", "legR.tipDeflection", "control.torque", "energy.tot
 
 
 def run_instance(fmu: Fmu, k: int, barrier: threading.Barrier | None = None) -> np.ndarray:
-    # Each instance has its own start (roll, gain) so that a mix-up of instances shows.
+    # Each instance has its own start (roll, gain) so that a mix-up of instances shows. Both gear FMUs
+    # have these names; in FlexGearLanding J·λ + K_D stays below the 10 N·m·s/rad of its description.
     start = {"init.roll": 0.01 * k, "controller.kd": 4.0 + 0.5 * k}
     with fmu.instance(start, instance_name=f"gear{k}") as inst:
         if barrier is not None:
@@ -82,8 +85,8 @@ def run_instance(fmu: Fmu, k: int, barrier: threading.Barrier | None = None) -> 
         return rows
 
 
-def test_eight_threads_equal_a_serial_run(flexgear):
-    serial = [run_instance(flexgear, k) for k in range(THREADS)]
+def test_eight_threads_equal_a_serial_run(gear_fmu):
+    serial = [run_instance(gear_fmu, k) for k in range(THREADS)]
     assert len({rows[-1, 1] for rows in serial}) == THREADS  # the instances really differ
     results: dict[int, np.ndarray] = {}
     failures: list[BaseException] = []
@@ -91,7 +94,7 @@ def test_eight_threads_equal_a_serial_run(flexgear):
 
     def worker(k: int):
         try:
-            results[k] = run_instance(flexgear, k, barrier)
+            results[k] = run_instance(gear_fmu, k, barrier)
         except BaseException as e:  # reported below, with the thread's number
             failures.append(e)
 

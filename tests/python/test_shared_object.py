@@ -1,4 +1,5 @@
-"""The packaged shared object is self-contained and exports the FMI 2.0 functions only (docs/FMU.md §1)."""
+"""The packaged shared object is self-contained and exports the FMI 2.0 functions only (docs/FMU.md §1),
+for each gear FMU (FlexGear.fmu, FlexGearLanding.fmu)."""
 
 import re
 import subprocess
@@ -17,10 +18,11 @@ ALLOWED_LINKER_SYMBOLS: frozenset[str] = frozenset()
 
 
 @pytest.fixture(scope="module")
-def shared_object(flexgear_path, tmp_path_factory):
+def shared_object(gear_fmu_path, tmp_path_factory):
     directory = tmp_path_factory.mktemp("so")
-    with zipfile.ZipFile(flexgear_path) as archive:
-        return archive.extract("binaries/linux64/FlexGear.so", directory)
+    # The binary is named after the model identifier, which is the file's stem (docs/FMU.md §1).
+    with zipfile.ZipFile(gear_fmu_path) as archive:
+        return archive.extract(f"binaries/linux64/{gear_fmu_path.stem}.so", directory)
 
 
 def test_depends_on_the_c_runtime_only(shared_object):
