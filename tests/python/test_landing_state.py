@@ -1,0 +1,193 @@
+"""FlexGearLanding.fmu's FMU state: get/set and serialize/deserialize continue bit for bit from the
+middle of a landing (also across processes and into an instance of other parameters), corrupted
+bytes are refused, fmi2Reset reproduces a fresh run (docs/FMU.md §3)."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy.fmi2 import fmi2Error
+
+import landing_spec as spec
+from fmu_harness import Fmu, call_status, grid
+
+# A landing that exercises what a state must carry: fixed and tunable parameters off their
+# defaults, an input with a slope, the integrator's step memory and the held landing metrics.
+# The split is just after the first touchdown (about 62 ms with these values: 5 cm at 0.5-0.6 m/s),
+# when the contact forces and the controller's engagement ramp are live.
+SETUP = {"init.sinkRate": 0.6, "contact.stiffness": 2.5e5, "controller.kp": 3500.0}
+SPLIT, STOP = 0.09, 0.4
+STEP = 1e-3
+
+
+def prepare(fmu):
+    fmu.run(grid(0.0, SPLIT, STEP), ["fuselage.y"])
+    assert 0.0 < fmu.get("landing.touchdownTime") < SPLIT, "the split must be after the touchdown"
+    fmu.set("vehicle.lateralForce", 2.0)
+    fmu.slave.setRealInputDerivatives([fmu.fmu.vr("vehicle.lateralForce")], [1], [-5.0])
+
+
+def continuation(fmu, start: float = SPLIT) -> np.ndarray:
+    fmu.time = start
+    rows = fmu.run(grid(start, STOP, STEP), spec.REAL_OUTPUTS)
+    booleans = [fmu.get(n) for n in spec.BOOLEAN_OUTPUTS]
+    return rows, booleans
+
+
+def assert_bitwise_equal(a, b):
+    (ra, ba), (rb, bb) = a, b
+    assert ra.shape == rb.shape
+    differing = np.flatnonzero(np.any(ra.view(np.uint64) != rb.view(np.uint64), axis=1))
+    assert differing.size == 0, f"first differing row {differing[:1]}: {ra[differing[:1]]} vs {rb[differing[:1]]}"
+    assert ba == bb
+
+
+def test_get_set_state_continues_bit_for_bit_mid_landing(landing):
+    with landing.instance(SETUP) as fmu:
+        prepare(fmu)
+        state = fmu.slave.getFMUstate()
+        first = continuation(fmu)
+        fmu.slave.setFMUstate(state)
+        second = continuation(fmu)
+        fmu.slave.freeFMUstate(state)
+    assert_bitwise_equal(first, second)
+    rows = first[0]
+    force = rows[:, 1 + spec.REAL_OUTPUTS.index("footR.normalForce")]
+    assert np.ptp(force) > 100.0, "the compared interval must contain the impact"
+
+
+def test_set_state_restores_a_tunable_changed_since(landing):
+    """The saved state carries the parameters: a gain changed after fmi2GetFMUstate is undone."""
+    with landing.instance(SETUP) as fmu:
+        prepare(fmu)
+        state = fmu.slave.getFMUstate()
+        first = continuation(fmu)
+        fmu.slave.setFMUstate(state)
+        fmu.set("controller.kp", 500.0)
+        fmu.set("controller.lambda", 0.5)
+        fmu.slave.setFMUstate(state)
+        assert fmu.get("controller.kp") == SETUP["controller.kp"]
+        second = continuation(fmu)
+        fmu.slave.freeFMUstate(state)
+    assert_bitwise_equal(first, second)
+
+
+def serialized_state(landing, setup=SETUP) -> tuple[bytes, tuple]:
+    with landing.instance(setup) as fmu:
+        prepare(fmu)
+        state = fmu.slave.getFMUstate()
+        data = fmu.slave.serializeFMUstate(state)
+        fmu.slave.freeFMUstate(state)
+        return data, continuation(fmu)
+
+
+def restored_continuation(landing, data: bytes):
+    """Restored into an instance initialized with the default parameters."""
+    with landing.instance() as fmu:
+        state = fmu.slave.deSerializeFMUstate(data)
+        fmu.slave.setFMUstate(state)
+        fmu.slave.freeFMUstate(state)
+        for name, value in SETUP.items():
+            assert fmu.get(name) == value, name
+        return continuation(fmu)
+
+
+def test_serialized_state_continues_bit_for_bit_in_a_default_instance(landing):
+    data, original = serialized_state(landing)
+    assert_bitwise_equal(original, restored_continuation(landing, data))
+
+
+def test_serialized_state_of_another_chain_restores_its_size(landing):
+    """A uniform chain of 4 joints has 2(3 + 8) + 2 = 24 states, the default prb3r one 20
+    (docs/LANDING.md §1): the bytes bring their own parameters, the state size with them."""
+    setup = {**SETUP, "leg.chain": 2, "leg.joints": 4}
+    data, original = serialized_state(landing, setup)
+    with landing.instance() as fmu:
+        state = fmu.slave.deSerializeFMUstate(data)
+        fmu.slave.setFMUstate(state)
+        fmu.slave.freeFMUstate(state)
+        assert (fmu.get("leg.chain"), fmu.get("leg.joints")) == (2, 4)
+        restored = continuation(fmu)
+    assert_bitwise_equal(original, restored)
+
+
+SERIALIZE_IN_CHILD = """
+import sys
+sys.path.insert(0, {here!r})
+from fmu_harness import Fmu
+import test_landing_state
+data, _ = test_landing_state.serialized_state(Fmu({fmu!r}, validate={validate!r}))
+sys.stdout.buffer.write(data)
+"""
+
+
+def test_serialized_state_from_another_process(landing):
+    here = str(Path(__file__).resolve().parent)
+    script = SERIALIZE_IN_CHILD.format(here=here, fmu=landing.path, validate=landing.validate)
+    child = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=120)
+    assert child.returncode == 0, child.stderr.decode(errors="replace")
+    data, original = serialized_state(landing)
+    assert child.stdout == data
+    assert_bitwise_equal(original, restored_continuation(landing, child.stdout))
+
+
+def corruptions(data: bytes):
+    yield "empty", b""
+    yield "truncated by one byte", data[:-1]
+    yield "half", data[: len(data) // 2]
+    yield "one byte longer", data + b"\0"
+    for where in (0, 8, len(data) // 2, len(data) - 5, len(data) - 1):
+        flipped = bytearray(data)
+        flipped[where] ^= 0x01
+        yield f"bit flipped at byte {where}", bytes(flipped)
+
+
+def test_corrupted_serialized_state_is_refused(landing):
+    data, _ = serialized_state(landing)
+    with landing.instance() as fmu:
+        for label, bad in corruptions(data):
+            assert call_status(fmu.slave.deSerializeFMUstate, bad) == fmi2Error, label
+            assert fmu.log.errors(), f"{label}: refused without a logged reason"
+            fmu.log.clear()
+        # The instance is still usable after refusing them.
+        restored = fmu.slave.deSerializeFMUstate(data)
+        fmu.slave.freeFMUstate(restored)
+
+
+def test_state_of_another_fmu_is_refused(landing, flexgear):
+    with flexgear.instance() as other:
+        state = other.slave.getFMUstate()
+        foreign = other.slave.serializeFMUstate(state)
+        other.slave.freeFMUstate(state)
+    with landing.instance() as fmu:
+        assert call_status(fmu.slave.deSerializeFMUstate, foreign) == fmi2Error
+        assert fmu.log.errors()
+
+
+def fresh_run(landing):
+    with landing.instance() as fmu:
+        return continuation(fmu, start=0.0)
+
+
+@pytest.mark.parametrize("stop_in", ["stepping", "initialization"])
+def test_reset_reproduces_a_fresh_run(landing, stop_in):
+    expected = fresh_run(landing)
+    with landing.instance(initialize=False) as fmu:
+        fmu.slave.setupExperiment(startTime=0.0)
+        fmu.slave.enterInitializationMode()
+        fmu.set("leg.length", 0.3)  # fixed parameters, back to their start values after the reset
+        fmu.set("leg.chain", 2)
+        fmu.set("deck.y", 0.2)  # an input, back to 0: the gear is placed from it
+        if stop_in == "stepping":
+            fmu.slave.exitInitializationMode()
+            fmu.set("controller.kp", 900.0)
+            fmu.set("vehicle.thrust", 50.0)
+            fmu.run(grid(0.0, 0.2, STEP), ["fuselage.y"])
+        fmu.slave.reset()
+        fmu.initialize({})
+        assert fmu.get("leg.length") == spec.DEFAULTS["leg.length"]
+        assert fmu.get("leg.chain") == spec.DEFAULTS["leg.chain"]
+        after_reset = continuation(fmu, start=0.0)
+    assert_bitwise_equal(expected, after_reset)
