@@ -21,7 +21,7 @@ STATE_ERROR = ABSOLUTE + RELATIVE * 0.5
 # at most 0.20 of the bounds computed with a factor 1 (maxStressRatio, 10 ms steps), 0.16
 # (maxNormalForce), 0.09 (touchdownTime), below 0.01 for the lengths, angles and rates; a
 # grid-dependent bug (an input held, a time drift, a metric sampled at communication points) is
-# orders of magnitude above (the held deck below: 10^4 bounds of peak force).
+# far above (the held deck below: 60 bounds of peak force, 1800 bounds of slide).
 GLOBAL_ERROR_FACTOR = 3.0
 
 D = spec.DEFAULTS
