@@ -1,6 +1,8 @@
-"""Benchmark: FlexGear.fmu through fmpy against a trivial one-state FMU (Baseline.fmu).
+"""Benchmark: FlexGear.fmu and FlexGearLanding.fmu through fmpy against a trivial one-state FMU
+(Baseline.fmu).
 
-Both FMUs run the same number of communication steps (default: 20 s at 1 ms), in
+Baseline and FlexGear run the same number of communication steps (default: 20 s at 1 ms),
+FlexGearLanding its default experiment (5 s at 1 ms: the landing and its settling), all in
 interleaved repeats, in two ways:
 
 - `simulate_fmu`: fmpy's own co-simulation loop recording one output, as a user runs it;
@@ -8,9 +10,10 @@ interleaved repeats, in two ways:
   fmpy's per-step floor.
 
 It prints the median wall and CPU times and the FlexGear/Baseline ratios (target of issue 3:
-simulate_fmu ratio <= 1.25). It is a benchmark: it never fails on timing.
+simulate_fmu ratio <= 1.25), and FlexGearLanding's time per step against Baseline's per-step
+floor, the doStep loop (target: within 1.5 times). It is a benchmark: it never fails on timing.
 
-    .venv/bin/python tests/python/bench_fmpy.py [--repeats 5] [--stop-time 20] [--step 0.001]
+    .venv/bin/python tests/python/bench_fmpy.py [--repeats 5] [--stop-time 20] [--landing-stop-time 5] [--step 0.001]
 """
 
 from __future__ import annotations
@@ -28,6 +31,10 @@ from fmpy import simulate_fmu  # noqa: E402
 from fmu_harness import Fmu, grid, locate_fmu  # noqa: E402
 
 TARGET_RATIO = 1.25
+LANDING_TARGET_RATIO = 1.5
+# FlexGearLanding's modelDescription.xml does not pass fmpy's validation yet (Boolean outputs declared
+# continuous; tests/python/test_landing_model_description.py): it is read without it.
+VALIDATES = {"Baseline": True, "FlexGear": True, "FlexGearLanding": False}
 
 
 def timed(run) -> tuple[float, float]:
@@ -64,14 +71,20 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--stop-time", type=float, default=20.0)
+    parser.add_argument("--landing-stop-time", type=float, default=5.0)
     parser.add_argument("--step", type=float, default=1e-3)
     args = parser.parse_args()
 
-    fmus = {name: Fmu(locate_fmu(name)) for name in ("Baseline", "FlexGear")}
-    steps = int(round(args.stop_time / args.step))
-    print(f"fmpy benchmark: {steps} communication steps of {args.step:g} s, {args.repeats} interleaved repeats")
+    fmus = {name: Fmu(locate_fmu(name), validate=validates) for name, validates in VALIDATES.items()}
+    stops = {name: args.stop_time for name in fmus} | {"FlexGearLanding": args.landing_stop_time}
+    steps = {name: int(round(stop / args.step)) for name, stop in stops.items()}
+    print(f"fmpy benchmark: communication steps of {args.step:g} s ({steps['Baseline']} for Baseline and "
+          f"FlexGear, {steps['FlexGearLanding']} for FlexGearLanding), {args.repeats} interleaved repeats")  # fmt: skip
+    # (mode, name) -> (wall, cpu) seconds per communication step; CPU time is the steadier figure on
+    # a machine that runs other work.
+    per_step: dict[tuple[str, str], tuple[float, float]] = {}
     for mode, make in (("simulate_fmu", simulate), ("doStep loop", do_step_loop)):
-        runs = {name: make(fmu, args.stop_time, args.step) for name, fmu in fmus.items()}
+        runs = {name: make(fmu, stops[name], args.step) for name, fmu in fmus.items()}
         samples: dict[str, list[tuple[float, float]]] = {name: [] for name in fmus}
         for _ in range(args.repeats):
             for name, run in runs.items():
@@ -80,12 +93,22 @@ def main() -> int:
             name: (statistics.median(w for w, _ in s), statistics.median(c for _, c in s)) for name, s in samples.items()
         }
         for name, (wall, cpu) in median.items():
-            print(f"  {mode:13s} {name:9s} wall {wall:7.3f} s  cpu {cpu:7.3f} s  ({1e6 * wall / steps:6.2f} µs/step)")
+            per_step[mode, name] = (wall / steps[name], cpu / steps[name])
+            print(f"  {mode:13s} {name:15s} wall {wall:7.3f} s  cpu {cpu:7.3f} s  ({1e6 * wall / steps[name]:6.2f} µs/step)")
         wall_ratio = median["FlexGear"][0] / median["Baseline"][0]
         cpu_ratio = median["FlexGear"][1] / median["Baseline"][1]
         verdict = "within" if wall_ratio <= TARGET_RATIO else "ABOVE"
         print(f"  {mode:13s} ratio FlexGear/Baseline: wall {wall_ratio:.3f}, cpu {cpu_ratio:.3f} "
               f"({verdict} the {TARGET_RATIO} target)")  # fmt: skip
+        (lw, lc), (bw, bc) = per_step[mode, "FlexGearLanding"], per_step[mode, "Baseline"]
+        print(f"  {mode:13s} per-step ratio FlexGearLanding/Baseline: wall {lw / bw:.3f}, cpu {lc / bc:.3f}")
+    floor_wall, floor_cpu = per_step["doStep loop", "Baseline"]
+    for mode in ("simulate_fmu", "doStep loop"):
+        wall, cpu = per_step[mode, "FlexGearLanding"]
+        verdict = "within" if wall / floor_wall <= LANDING_TARGET_RATIO else "ABOVE"
+        print(f"  FlexGearLanding {mode} per step / Baseline's doStep-loop floor "
+              f"({1e6 * floor_wall:.2f} µs wall, {1e6 * floor_cpu:.2f} µs cpu a step): wall {wall / floor_wall:.2f}, "
+              f"cpu {cpu / floor_cpu:.2f} ({verdict} the {LANDING_TARGET_RATIO} target)")  # fmt: skip
     return 0
 
 
