@@ -72,10 +72,24 @@ def test_default_run_is_the_default_experiment(default_run):
     assert len(default_run) == 5001
 
 
-def test_total_mass_is_the_sum_of_the_bodies(landing):
+def test_calculated_parameters_are_their_closed_forms(landing):
+    """docs/LANDING.md §1: masses; ω₁ = 3.5160 √(EI/(μ l⁴)); J about C of the fuselage, the straight
+    legs (uniform rods from the root p = r·x̂ along e = (cos β, -sin β), ψ = 0) and the point feet."""
+    r, l, beta = D["fuselage.radius"], D["leg.length"], D["leg.splayAngle"]
+    mu = LEG_MASS / l
+    ei = D["leg.youngsModulus"] * D["leg.links"] * D["leg.width"] * D["leg.thickness"] ** 3 / 12
+    rod = mu * (r * r * l + r * l * l * math.cos(beta) + l**3 / 3)  # μ ∫₀ˡ |p + s e|² ds
+    foot = D["foot.mass"] * (r * r + 2 * r * l * math.cos(beta) + l * l)  # m_foot |p + l e|²
+    expected = {
+        "gear.totalMass": TOTAL_MASS,
+        "leg.mass": LEG_MASS,
+        "leg.naturalFrequency": 3.5160 * math.sqrt(ei / (mu * l**4)) / (2 * math.pi),
+        "gear.totalInertia": D["fuselage.inertia"] + 2 * rod + 2 * foot,
+    }
     with landing.instance() as fmu:
-        assert math.isclose(fmu.get("gear.totalMass"), TOTAL_MASS, rel_tol=CLOSED_FORM_REL_TOL)
-        assert math.isclose(fmu.get("leg.mass"), LEG_MASS, rel_tol=CLOSED_FORM_REL_TOL)
+        actual = {name: fmu.get(name) for name in expected}
+    wrong = {n: (actual[n], expected[n]) for n in expected if not math.isclose(actual[n], expected[n], rel_tol=CLOSED_FORM_REL_TOL)}
+    assert wrong == {}
 
 
 def test_fuselage_stays_clear_of_the_deck_about_7_cm_at_the_lowest(default_run):
