@@ -140,3 +140,30 @@ def test_set_state_recovers_from_an_error(landing):
         again = fmu.run(grid(0.05, 0.1, 1e-3), ["fuselage.y", "footR.normalForce"])
         fmu.slave.freeFMUstate(state)
     assert np.array_equal(expected, again)
+
+
+# ---- input derivatives at the call level -----------------------------------------------------------
+
+
+def test_a_new_input_value_without_a_derivative_holds_it(landing):
+    """FMI 2.0 §4.2.1: a value set without a new derivative is a constant input (docs/FMU.md §3)."""
+    with landing.instance({"reference.source": 3}) as fmu:
+        vr = landing.vr("reference.roll")
+        fmu.slave.setReal([vr], [0.01])
+        fmu.slave.setRealInputDerivatives([vr], [1], [0.2])
+        fmu.step_to(0.1)
+        assert abs(fmu.get("control.desiredRoll") - (0.01 + 0.2 * 0.1)) <= REFERENCE_ABS_TOL
+        fmu.slave.setReal([vr], [0.05])
+        fmu.step_to(0.2)
+        assert fmu.get("control.desiredRoll") == 0.05
+
+
+@pytest.mark.parametrize(
+    "name, order",
+    [("deck.roll", 2), ("deck.roll", 0), ("fuselage.y", 1), ("controller.kp", 1)],
+    ids=["second-order", "zeroth-order", "an-output", "a-parameter"],
+)
+def test_input_derivatives_only_of_order_one_and_of_inputs(landing, name, order):
+    with landing.instance() as fmu:
+        assert call_status(fmu.slave.setRealInputDerivatives, [landing.vr(name)], [order], [1.0]) == fmi2Error
+        assert fmu.log.errors(), "refused without a logged reason"
