@@ -29,7 +29,8 @@ def prepare(fmu):
     fmu.slave.setRealInputDerivatives([fmu.fmu.vr("vehicle.lateralForce")], [1], [-5.0])
 
 
-def continuation(fmu, start: float = SPLIT) -> np.ndarray:
+def continuation(fmu, start: float = SPLIT) -> tuple[np.ndarray, list]:
+    """Rows [t, *REAL_OUTPUTS] from `start` to STOP, and the Boolean outputs at STOP."""
     fmu.time = start
     rows = fmu.run(grid(start, STOP, STEP), spec.REAL_OUTPUTS)
     booleans = [fmu.get(n) for n in spec.BOOLEAN_OUTPUTS]
@@ -74,7 +75,7 @@ def test_set_state_restores_a_tunable_changed_since(landing):
     assert_bitwise_equal(first, second)
 
 
-def serialized_state(landing, setup=SETUP) -> tuple[bytes, tuple]:
+def serialized_state(landing, setup=SETUP) -> tuple[bytes, tuple[np.ndarray, list]]:
     with landing.instance(setup) as fmu:
         prepare(fmu)
         state = fmu.slave.getFMUstate()
