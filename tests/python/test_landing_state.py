@@ -192,3 +192,49 @@ def test_reset_reproduces_a_fresh_run(landing, stop_in):
         assert fmu.get("leg.chain") == spec.DEFAULTS["leg.chain"]
         after_reset = continuation(fmu, start=0.0)
     assert_bitwise_equal(expected, after_reset)
+
+
+def initialization_mode_state(landing, values: dict) -> bytes:
+    """The serialized state of an instance in initialization mode with `values` set in order."""
+    with landing.instance(initialize=False) as fmu:
+        fmu.slave.setupExperiment(startTime=0.0)
+        fmu.slave.enterInitializationMode()
+        for name, value in values.items():
+            fmu.set(name, value)
+        state = fmu.slave.getFMUstate()
+        data = fmu.slave.serializeFMUstate(state)
+        fmu.slave.freeFMUstate(state)
+        return data
+
+
+def restore_and_finish_initialization(landing, data: bytes, then: dict):
+    """Restore `data` into a fresh instance, set `then`, exit initialization mode, take a step."""
+    with landing.instance(initialize=False) as fmu:
+        state = fmu.slave.deSerializeFMUstate(data)
+        fmu.slave.setFMUstate(state)
+        fmu.slave.freeFMUstate(state)
+        for name, value in then.items():
+            fmu.set(name, value)
+        fmu.slave.exitInitializationMode()
+        fmu.step_to(1e-3)
+        return {name: fmu.get(name) for name in ("friction.static", "friction.coulomb", "init.clearance")}
+
+
+def test_state_saved_in_initialization_mode_restores(landing):
+    data = initialization_mode_state(landing, {"init.clearance": 0.08, "friction.static": 0.9})
+    restored = restore_and_finish_initialization(landing, data, {"friction.coulomb": 0.5})
+    assert restored == {"friction.static": 0.9, "friction.coulomb": 0.5, "init.clearance": 0.08}
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="a state saved in initialization mode between the two sets of a consistent friction pair "
+    "(friction.coulomb = 0.8 set, friction.static = 0.9 not yet) is refused by "
+    "fmi2DeSerializeFMUstate with fmi2Error 'friction.coulomb must be <= friction.static, got 0.8': "
+    "the two-parameter rule, deferred to fmi2ExitInitializationMode at set time, is enforced "
+    "when the bytes' parameters are read back",
+)
+def test_state_saved_with_a_pending_two_parameter_rule_restores(landing):
+    data = initialization_mode_state(landing, {"friction.coulomb": 0.8})
+    restored = restore_and_finish_initialization(landing, data, {"friction.static": 0.9})
+    assert restored["friction.coulomb"] == 0.8 and restored["friction.static"] == 0.9
