@@ -233,3 +233,52 @@ def test_energy_balance_on_the_rolling_deck(rolling, mode):
     run = rolling[mode]
     assert abs(run["energy.input"][-1]) > 0.1
     assert_energy_balance(run)
+
+
+# ---- the energy balance with every source of input power (docs/LANDING.md §6) ----------------------
+
+BALANCE_CASES = {
+    "embedded-thrust": {"vehicle.thrustRatio": 0.5},
+    "vehicle-inputs": {"vehicle.thrust": 30.0, "vehicle.lateralForce": 5.0, "vehicle.torque": 0.5},
+    "heaving-swaying-deck": {"deck.xRate": 0.2, "deck.yRate": 0.3},
+    "sinusoid-reference": {"reference.source": 1, "reference.amplitude": 0.1, "reference.frequency": 0.5},
+}
+BALANCE_STOP = 2.0
+# §8: with no damping (ζ = d_c = σ₁ = σ₂ = 0), no friction, no control and no thrust the energy is
+# conserved through the bounces. Its drift is the solver's (relative tolerance 1e-6): measured
+# 1.6e-8 of energy.total(0) over 1 s (3e-7 over 2 s); 1e-5 is ten local tolerances, a missing or wrong force term in
+# the equations of motion breaks the balance by far more (the damping terms alone are 16 J here).
+CONSERVATION_REL_TOL = 1e-5
+UNDAMPED_STOP = 1.0  # s: several bounces; the undamped contact makes the integrator's steps short
+UNDAMPED = {
+    "leg.dampingRatio": 0.0, "contact.damping": 0.0, "friction.sigma1": 0.0, "friction.sigma2": 0.0,
+    "friction.static": 0.0, "friction.coulomb": 0.0, "controller.enabled": False,
+}  # fmt: skip
+
+
+def balance_run(landing, start: dict, stop: float = BALANCE_STOP):
+    with landing.instance(start) as fmu:
+        # A deck moving at constant velocity: its position extrapolated with the rates.
+        ramps = [(f"deck.{axis}", start[f"deck.{axis}Rate"]) for axis in ("x", "y") if f"deck.{axis}Rate" in start]
+        if ramps:
+            fmu.slave.setRealInputDerivatives([landing.vr(n) for n, _ in ramps], [1] * len(ramps), [v for _, v in ramps])
+        names = ["energy.total", "energy.input", "energy.dissipated", "footR.penetration"]
+        rows = fmu.run(grid(0.0, stop, 1e-3), names)
+        assert fmu.log.errors() == []
+    return {"time": rows[:, 0], **{n: rows[:, 1 + i] for i, n in enumerate(names)}}
+
+
+@pytest.mark.parametrize("case", list(BALANCE_CASES))
+def test_energy_balance_with_input_power(landing, case):
+    run = balance_run(landing, BALANCE_CASES[case])
+    assert abs(run["energy.input"][-1]) > 0.1, "the case must feed power in"
+    assert_energy_balance(run)
+
+
+def test_undamped_landing_conserves_energy(landing):
+    run = balance_run(landing, UNDAMPED, stop=UNDAMPED_STOP)
+    assert np.all(run["energy.input"] == 0.0) and np.all(run["energy.dissipated"] == 0.0)
+    touching = run["footR.penetration"] > 0
+    assert np.count_nonzero(touching[1:] & ~touching[:-1]) >= 2, "repeated bounces"
+    drift = np.max(np.abs(run["energy.total"] - run["energy.total"][0]))
+    assert drift <= CONSERVATION_REL_TOL * run["energy.total"][0], drift
