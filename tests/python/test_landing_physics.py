@@ -282,3 +282,29 @@ def test_undamped_landing_conserves_energy(landing):
     assert np.count_nonzero(touching[1:] & ~touching[:-1]) >= 2, "repeated bounces"
     drift = np.max(np.abs(run["energy.total"] - run["energy.total"][0]))
     assert drift <= CONSERVATION_REL_TOL * run["energy.total"][0], drift
+
+
+# §8: with g = 0 and no contact, linear and angular momentum are conserved; the belt is internal
+# (its moment on the legs' last segments reacts on the fuselage), so with the controller engaged at
+# the start and saturating they still are. Drift measured: 3e-10 of each quantity's scale over 1 s,
+# with the belt at its limit; 1e-6 is the solver's relative tolerance, and a belt that is not
+# internal (100 N·m over 1 s) would change the angular momentum by 100 kg·m²/s.
+MOMENTUM_REL_TOL = 1e-6
+FREE_FLIGHT = {
+    "environment.gravity": 0.0, "init.clearance": 1.0, "init.sinkRate": -0.2, "init.lateralVelocity": 0.3,
+    "init.rollRate": 2.0, "init.roll": 0.1, "controller.engage": 0,
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("enabled", [False, True], ids=["passive", "belt-engaged"])
+def test_free_flight_without_gravity_conserves_momentum(landing, enabled):
+    names = ["momentum.x", "momentum.y", "angularMomentum", "legR.tipDeflection", "control.torque", "landing.touchdownTime"]
+    with landing.instance({**FREE_FLIGHT, "controller.enabled": enabled}) as fmu:
+        rows = fmu.run(grid(0.0, 1.0, 1e-3), names)
+    assert np.all(rows[:, 6] == -1.0), "no contact"
+    assert np.ptp(rows[:, 4]) > 1e-4, "the legs must swing (bend) for the test to mean something"
+    if enabled:
+        assert np.max(np.abs(rows[:, 5])) > 10.0, "the belt must act"
+    scale = np.max(np.abs(rows[:, 1:4]))
+    drift = np.max(np.abs(rows[:, 1:4] - rows[0, 1:4]), axis=0)
+    assert np.all(drift <= MOMENTUM_REL_TOL * scale), (drift, scale)
