@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexGearLanding" guid="{34990ea2-b7aa-389e-6a8c-b3bed876c380}" description="Touchdown and levelling of a VTOL UAV on a rolling, heaving deck: free fuselage, compliant legs as pseudo-rigid-body chains (PRB 3R or Hencky), penalty contact with LuGre friction, belt-driven levelling, landing loads, slide and tip-over margin" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexGearLanding" guid="{0a29bf25-269b-3527-20dc-3cf2c0d967d6}" description="Touchdown and levelling of a VTOL UAV on a rolling, heaving deck: free fuselage, compliant legs as pseudo-rigid-body chains (PRB 3R or Hencky), penalty contact with LuGre friction, belt-driven levelling, landing loads, slide and tip-over margin" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FlexGearLanding" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -211,10 +211,10 @@
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="reference.amplitude" valueReference="81" description="Amplitude a of the sinusoidal desired roll (reference.source = 1)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.08726646259971647"/>
+      <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="reference.frequency" valueReference="82" description="Frequency f of the sinusoidal desired roll (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="Hz" min="0" start="0.1"/>
+      <Real unit="Hz" min="0" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="init.clearance" valueReference="90" description="Gap between the lowest foot and the deck at the start (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" start="0.05"/>

@@ -268,8 +268,9 @@ impl Default for LandingParams {
             },
             reference: ReferenceParams {
                 source: LandingReference::Level,
-                amplitude: 5f64.to_radians(),
-                frequency: 0.1,
+                // FlexGear.fmu's defaults for the parameters it shares.
+                amplitude: 10f64.to_radians(),
+                frequency: 0.2,
             },
             init: InitialParams {
                 clearance: 0.05,

@@ -39,12 +39,6 @@ def flexgear(flexgear_path: Path):
     shutil.rmtree(unzipdir, ignore_errors=True)
 
 
-# FlexGearLanding.fmu's modelDescription.xml does not pass fmpy's checks yet (three Boolean outputs
-# declared variability="continuous", which FMI 2.0 allows for Real variables only);
-# test_landing_model_description.py::test_fmpy_validation_finds_no_problem reports that as a strict
-# xfail. The other landing tests read the description without fmpy's validation so that they
-# still drive the binary; they do not depend on the refused attribute.
-LANDING_VALIDATES = False
 
 
 @pytest.fixture(scope="session")
@@ -57,13 +51,13 @@ def landing_path() -> Path:
 def landing(landing_path: Path):
     """FlexGearLanding.fmu, extracted once for the session, with its model description."""
     unzipdir = fresh_extraction(landing_path)
-    yield Fmu(landing_path, unzipdir, validate=LANDING_VALIDATES)
+    yield Fmu(landing_path, unzipdir, validate=True)
     shutil.rmtree(unzipdir, ignore_errors=True)
 
 
 # The gear FMUs for the tests that hold for every FMU of the project (docs/FMU.md §1-§3) and are
 # parametrized over them: (model name, fmpy validation on read).
-GEAR_FMUS = [("FlexGear", True), ("FlexGearLanding", LANDING_VALIDATES)]
+GEAR_FMUS = [("FlexGear", True), ("FlexGearLanding", True)]
 
 
 @pytest.fixture(scope="session", params=[name for name, _ in GEAR_FMUS])

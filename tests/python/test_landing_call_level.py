@@ -363,13 +363,6 @@ def test_consistent_friction_is_accepted_in_either_order(landing, values):
     assert log.errors() == []
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="while a two-parameter rule is pending (friction.coulomb 0.8 > friction.static 0.7), "
-    "fmi2SetReal(friction.sigma0 = 0) returns fmi2OK instead of refusing the single-value rule "
-    "'> 0' at set time, and fmi2ExitInitializationMode then names only friction.coulomb: "
-    "LandingParams::validate returns the first broken rule and the deferred one comes first",
-)
 def test_single_value_rule_is_refused_while_a_two_parameter_rule_is_pending(landing):
     with landing.instance(initialize=False) as fmu:
         fmu.slave.setupExperiment(startTime=0.0)

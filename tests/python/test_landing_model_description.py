@@ -18,12 +18,6 @@ DISPLAY_FACTOR_REL_TOL = 1e-15
 BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="fmpy.validation.validate_fmu reports 3 problems: footR.inContact, footL.inContact and "
-    "landing.tippedOver are Boolean with variability='continuous' (FMI 2.0 §2.2.7 allows it for Real "
-    "only; they must be 'discrete'); fmpy's read_model_description refuses the FMU for it by default",
-)
 def test_fmpy_validation_finds_no_problem(landing_path):
     assert validate_fmu(str(landing_path)) == []
 
@@ -168,13 +162,6 @@ def test_gravity_is_flexgears(landing):
     assert float(landing.variable("environment.gravity").start) == spec.SHARED_DEFAULTS["environment.gravity"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="docs/LANDING.md (implementation notes, 'Defaults not listed in §7') gives the shared "
-    "parameters FlexGear's defaults, reference.amplitude 10 deg and reference.frequency 0.2 Hz; "
-    "the FMU starts them at 0.0873 rad (5 deg) and 0.1 Hz (the rolling-deck case of §8). "
-    "Either the description or the doc must change",
-)
 def test_shared_reference_defaults_are_flexgears(landing):
     actual = {name: float(landing.variable(name).start) for name in ("reference.amplitude", "reference.frequency")}
     expected = {name: spec.SHARED_DEFAULTS[name] for name in actual}

@@ -64,7 +64,7 @@ def default_run(landing_path, landing):
         "legR.stressRatio", "legL.stressRatio", "stability.margin",
         "energy.total", "energy.input", "energy.dissipated", *spec.LANDING_METRICS,
     ]  # fmt: skip
-    return simulate_fmu(str(landing_path), validate=False, output_interval=step, output=names)
+    return simulate_fmu(str(landing_path), output_interval=step, output=names)
 
 
 def test_default_run_is_the_default_experiment(default_run):

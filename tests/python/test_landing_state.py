@@ -226,14 +226,6 @@ def test_state_saved_in_initialization_mode_restores(landing):
     assert restored == {"friction.static": 0.9, "friction.coulomb": 0.5, "init.clearance": 0.08}
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="a state saved in initialization mode between the two sets of a consistent friction pair "
-    "(friction.coulomb = 0.8 set, friction.static = 0.9 not yet) is refused by "
-    "fmi2DeSerializeFMUstate with fmi2Error 'friction.coulomb must be <= friction.static, got 0.8': "
-    "the two-parameter rule, deferred to fmi2ExitInitializationMode at set time, is enforced "
-    "when the bytes' parameters are read back",
-)
 def test_state_saved_with_a_pending_two_parameter_rule_restores(landing):
     data = initialization_mode_state(landing, {"friction.coulomb": 0.8})
     restored = restore_and_finish_initialization(landing, data, {"friction.static": 0.9})
