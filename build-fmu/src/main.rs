@@ -136,7 +136,10 @@ fn build(only: Option<&str>, profile: Profile) -> Result<(), String> {
         }
         built.push((fmu.id, fmu_path));
     }
-    pack_ssp(&ssp::FLEXGEAR_ON_DECK, &built, &out_dir)
+    for system in ssp::SYSTEMS {
+        pack_ssp(system, &built, &out_dir)?;
+    }
+    Ok(())
 }
 
 /// Writes `<out_dir>/<system>.ssp` from the FMUs `built` in this run, or says

@@ -5,9 +5,12 @@
 //! The system is data ([`SystemStructure`]): components, connections with an
 //! optional linear transformation (SSP 1.0 §5.3.3, `ssc:LinearTransformation`:
 //! `end = factor · start + offset`), inline parameter sets (§5.3.4,
-//! `ssv:ParameterSet`) and the default experiment. [`FLEXGEAR_ON_DECK`] is the
-//! one the workspace ships: FlexGear on DeckMotion's landing spot with the
-//! roll sign of docs/DECK.md §1, `FlexGear.deck.roll = -DeckMotion.roll`.
+//! `ssv:ParameterSet`) and the default experiment. The workspace ships two:
+//! [`FLEXGEAR_ON_DECK`], FlexGear on DeckMotion's landing spot with the roll
+//! sign of docs/DECK.md §1, `FlexGear.deck.roll = -DeckMotion.roll`, and
+//! [`FLEXGEAR_LANDING_ON_DECK`], the free UAV of docs/LANDING.md landing on
+//! that spot, with the seven deck quantities of docs/LANDING.md §2
+//! (`deck.x = sway`, `deck.y = -heave`, `deck.roll = -roll` and their rates).
 
 use std::path::Path;
 
@@ -80,13 +83,14 @@ pub struct Parameter {
     pub value: ParameterValue,
 }
 
-/// A typed `ssv:` value; the one kind the shipped system needs. An FMI
-/// Enumeration is bound as its Integer value: libcosim and Ecos both read
-/// `ssv:Integer` onto an Enumeration variable (`tests/python/test_coupling.py`
-/// checks it in both).
+/// A typed `ssv:` value: the kinds the shipped systems need. Bind FMI 2.0
+/// Integers, not Enumerations: libcosim 0.0.6 and Ecos 0.7.2 ignore
+/// Enumerations (`tests/python/test_coupling.py` checks an Integer binding
+/// in both).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ParameterValue {
     Integer(i64),
+    Real(f64),
 }
 
 /// `start.start_connector → end.end_connector`, `end = factor · start + offset`.
@@ -115,13 +119,23 @@ const fn output(name: &'static str) -> Connector {
 }
 
 /// docs/DECK.md §1: FlexGear's roll is counter-clockwise seen from astern, the
-/// ship's roll starboard down, so every roll quantity changes sign.
+/// ship's roll starboard down, so every roll quantity changes sign. The same
+/// holds for the ship's heave (down) and the landing model's height (up).
 const fn sign_flipped(from: &'static str, to: &'static str) -> Connection {
     Connection {
         start: ("deck", from),
         end: ("gear", to),
         factor: -1.0,
         offset: 0.0,
+    }
+}
+
+/// A deck quantity whose sign both FMUs share (sway and the model's x are
+/// both to starboard).
+const fn same_sign(from: &'static str, to: &'static str) -> Connection {
+    Connection {
+        factor: 1.0,
+        ..sign_flipped(from, to)
     }
 }
 
@@ -168,13 +182,100 @@ pub const FLEXGEAR_ON_DECK: SystemStructure = SystemStructure {
     default_experiment: (0.0, 60.0),
 };
 
+/// `reference.source = level` (FlexGearLanding's Integer value 0, its
+/// default): the belt keeps the fuselage level while the deck rolls
+/// (docs/LANDING.md §4, §8). Bound explicitly so that a user sees the switch
+/// (2 makes the fuselage follow the deck's roll instead).
+const REFERENCE_SOURCE_LEVEL: i64 = 0;
+
+/// DeckMotion's `timeOffset` of the landing window [s]: the 5 s from
+/// this time of the default sea (sea state 6, seed 1) in which the landing
+/// of `examples/deck_landing.py` and `tests/python/test_landing_coupling.py`
+/// is measured (docs/COUPLING_LANDING.md).
+pub const LANDING_TIME_OFFSET: f64 = 100.0;
+
+/// The landing model's deck inputs and the DeckMotion outputs they come from,
+/// with the sign of docs/LANDING.md §2.
+const LANDING_DECK_CONNECTIONS: &[Connection] = &[
+    same_sign("sway", "deck.x"),
+    sign_flipped("heave", "deck.y"),
+    sign_flipped("roll", "deck.roll"),
+    same_sign("swayRate", "deck.xRate"),
+    sign_flipped("heaveRate", "deck.yRate"),
+    sign_flipped("rollRate", "deck.rollRate"),
+    sign_flipped("rollAcceleration", "deck.rollAcceleration"),
+];
+
+/// FlexGearLanding (a free UAV on two compliant legs) touching down on
+/// DeckMotion's landing spot in the default sea state: the default landing of
+/// docs/LANDING.md (0.05 m above the deck, sinking at 0.5 m/s, placed on the
+/// deck pose the engines pass in initialization mode) over its default 5 s.
+pub const FLEXGEAR_LANDING_ON_DECK: SystemStructure = SystemStructure {
+    name: "FlexGearLandingOnDeck",
+    components: &[
+        Component {
+            name: "gear",
+            fmu: "FlexGearLanding",
+            connectors: &[
+                input("deck.x"),
+                input("deck.y"),
+                input("deck.roll"),
+                input("deck.xRate"),
+                input("deck.yRate"),
+                input("deck.rollRate"),
+                input("deck.rollAcceleration"),
+                output("fuselage.x"),
+                output("fuselage.y"),
+                output("fuselage.roll"),
+                output("fuselage.rollRelativeToDeck"),
+                output("fuselage.deckClearance"),
+                output("footR.normalForce"),
+                output("footL.normalForce"),
+                output("legR.stressRatio"),
+                output("legL.stressRatio"),
+                output("landing.touchdownTime"),
+                output("landing.maxStressRatio"),
+                output("landing.maxSlide"),
+            ],
+            parameters: &[Parameter {
+                name: "reference.source",
+                value: ParameterValue::Integer(REFERENCE_SOURCE_LEVEL),
+            }],
+        },
+        Component {
+            name: "deck",
+            fmu: "DeckMotion",
+            connectors: &[
+                output("sway"),
+                output("heave"),
+                output("roll"),
+                output("swayRate"),
+                output("heaveRate"),
+                output("rollRate"),
+                output("rollAcceleration"),
+            ],
+            parameters: &[Parameter {
+                name: "timeOffset",
+                value: ParameterValue::Real(LANDING_TIME_OFFSET),
+            }],
+        },
+    ],
+    connections: LANDING_DECK_CONNECTIONS,
+    parameter_set: "initialValues",
+    default_experiment: (0.0, 5.0),
+};
+
+/// Every system `build-fmu` writes, one `<name>.ssp` each.
+pub const SYSTEMS: [&SystemStructure; 2] = [&FLEXGEAR_ON_DECK, &FLEXGEAR_LANDING_ON_DECK];
+
 impl SystemStructure {
     /// The component named `name`.
     pub fn component(&self, name: &str) -> Option<&Component> {
         self.components.iter().find(|c| c.name == name)
     }
 
-    /// Every connection joins an output to an input of declared connectors.
+    /// Every connection joins an output to an input of declared connectors, and
+    /// every number written is finite.
     fn check(&self) -> Result<(), String> {
         let connector = |(element, name): (&str, &str), kind: ConnectorKind| {
             let component = self.component(element).ok_or_else(|| {
@@ -194,6 +295,18 @@ impl SystemStructure {
                 )),
             }
         };
+        for component in self.components {
+            for parameter in component.parameters {
+                if let ParameterValue::Real(v) = parameter.value {
+                    if !v.is_finite() {
+                        return Err(format!(
+                            "{}: parameter `{}.{}` needs a finite value, got {v}",
+                            self.name, component.name, parameter.name
+                        ));
+                    }
+                }
+            }
+        }
         for connection in self.connections {
             connector(connection.start, ConnectorKind::Output)?;
             connector(connection.end, ConnectorKind::Input)?;
@@ -346,6 +459,9 @@ impl SsdWriter {
             match parameter.value {
                 ParameterValue::Integer(v) => {
                     self.empty("ssv:Integer", &[("value", &v.to_string())])?
+                }
+                ParameterValue::Real(v) => {
+                    self.empty("ssv:Real", &[("value", &v.to_string())])?
                 }
             }
             self.close("ssv:Parameter")?;
@@ -555,7 +671,8 @@ mod tests {
     #[test]
     fn connectors_and_parameters_are_variables_of_their_fmus() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
-        for component in FLEXGEAR_ON_DECK.components {
+        let components = SYSTEMS.iter().flat_map(|s| s.components.iter());
+        for component in components {
             let path = model_description_path(root, component.fmu);
             let xml = std::fs::read_to_string(&path).unwrap();
             let description: Fmi2ModelDescription = fmi_schema::deserialize(&xml).unwrap();
@@ -590,7 +707,7 @@ mod tests {
                     (
                         ParameterValue::Integer(_),
                         ScalarVariableElement::Integer(_)
-                    )
+                    ) | (ParameterValue::Real(_), ScalarVariableElement::Real(_))
                 );
                 assert!(fits, "{} = {:?}", parameter.name, parameter.value);
             }
@@ -629,6 +746,212 @@ mod tests {
         assert_eq!(read("resources/DeckMotion.fmu"), b"zip of DeckMotion");
         std::fs::remove_file(&a).unwrap();
         std::fs::remove_file(&b).unwrap();
+    }
+
+    /// The connections of an SSD as `start.connector -> end.connector factor
+    /// offset`, in document order.
+    fn connection_lines(all: &[Element]) -> Vec<String> {
+        let at = |i: usize| &all[i];
+        all.iter()
+            .enumerate()
+            .filter(|(_, e)| e.name == "ssd:Connection")
+            .map(|(i, c)| {
+                let t = at(i + 1);
+                assert_eq!(t.name, "ssc:LinearTransformation", "inside its connection");
+                assert_eq!(t.depth, c.depth + 1);
+                format!(
+                    "{}.{} -> {}.{} {} {}",
+                    c.get("startElement").unwrap(),
+                    c.get("startConnector").unwrap(),
+                    c.get("endElement").unwrap(),
+                    c.get("endConnector").unwrap(),
+                    t.get("factor").unwrap(),
+                    t.get("offset").unwrap()
+                )
+            })
+            .collect()
+    }
+
+    #[test]
+    fn landing_ssd_has_both_fmus_and_the_five_second_experiment() {
+        let all = elements(&FLEXGEAR_LANDING_ON_DECK.write_ssd().unwrap());
+        assert_eq!(all[0].get("name"), Some("FlexGearLandingOnDeck"));
+        assert_eq!(all[0].get("version"), Some("1.0"));
+        let components: Vec<_> = named(&all, "ssd:Component")
+            .iter()
+            .map(|c| (c.get("name"), c.get("source"), c.get("type")))
+            .collect();
+        let fmu = Some(FMU_TYPE);
+        assert_eq!(
+            components,
+            [
+                (Some("gear"), Some("resources/FlexGearLanding.fmu"), fmu),
+                (Some("deck"), Some("resources/DeckMotion.fmu"), fmu)
+            ]
+        );
+        let experiment = named(&all, "ssd:DefaultExperiment");
+        assert_eq!(experiment.len(), 1);
+        assert_eq!(experiment[0].depth, 1, "a child of the root");
+        assert_eq!(experiment[0].get("startTime"), Some("0"));
+        // docs/LANDING.md §7: the landing model's default experiment is 0-5 s.
+        assert_eq!(experiment[0].get("stopTime"), Some("5"));
+        let connectors = named(&all, "ssd:Connector").len();
+        assert_eq!(connectors, 26);
+        assert_eq!(named(&all, "ssc:Real").len(), connectors);
+    }
+
+    /// docs/LANDING.md §2: `deck.x = sway`, `deck.y = -heave`, `deck.roll =
+    /// -roll`, the same for the rates and the roll acceleration. The table is
+    /// written out here, not taken from the system.
+    #[test]
+    fn landing_connections_carry_the_documented_signs() {
+        let all = elements(&FLEXGEAR_LANDING_ON_DECK.write_ssd().unwrap());
+        assert_eq!(
+            connection_lines(&all),
+            [
+                "deck.sway -> gear.deck.x 1 0",
+                "deck.heave -> gear.deck.y -1 0",
+                "deck.roll -> gear.deck.roll -1 0",
+                "deck.swayRate -> gear.deck.xRate 1 0",
+                "deck.heaveRate -> gear.deck.yRate -1 0",
+                "deck.rollRate -> gear.deck.rollRate -1 0",
+                "deck.rollAcceleration -> gear.deck.rollAcceleration -1 0",
+            ]
+        );
+    }
+
+    /// Every input of the landing model's deck (`deck.*` in its committed
+    /// description) is connected, each once.
+    #[test]
+    fn landing_connects_every_deck_input_of_the_gear_once() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let path = model_description_path(root, "FlexGearLanding");
+        let xml = std::fs::read_to_string(path).unwrap();
+        let description: Fmi2ModelDescription = fmi_schema::deserialize(&xml).unwrap();
+        let mut inputs: Vec<_> = description
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input && v.name.starts_with("deck."))
+            .map(|v| v.name.as_str())
+            .collect();
+        let mut connected: Vec<_> = FLEXGEAR_LANDING_ON_DECK
+            .connections
+            .iter()
+            .map(|c| c.end.1)
+            .collect();
+        inputs.sort_unstable();
+        connected.sort_unstable();
+        assert_eq!(connected, inputs);
+    }
+
+    #[test]
+    fn landing_binds_the_level_reference_and_the_sea_window() {
+        let all = elements(&FLEXGEAR_LANDING_ON_DECK.write_ssd().unwrap());
+        let sets = named(&all, "ssv:ParameterSet");
+        assert_eq!(sets.len(), 2, "one inline set per component");
+        for set in &sets {
+            assert_eq!(set.get("name"), Some("initialValues"));
+            assert_eq!(set.get("xmlns:ssv"), Some(SSV_NAMESPACE));
+        }
+        let bound: Vec<_> = all
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.name == "ssv:Parameter")
+            .map(|(i, p)| {
+                let value = &all[i + 1];
+                (p.get("name").unwrap(), value.name.as_str(), value.get("value").unwrap())
+            })
+            .collect();
+        let offset = LANDING_TIME_OFFSET.to_string();
+        assert_eq!(
+            bound,
+            [
+                ("reference.source", "ssv:Integer", "0"),
+                ("timeOffset", "ssv:Real", offset.as_str())
+            ]
+        );
+        // FlexGearLanding's committed description names 0 as the level source.
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let path = model_description_path(root, "FlexGearLanding");
+        let xml = std::fs::read_to_string(path).unwrap();
+        let description: Fmi2ModelDescription = fmi_schema::deserialize(&xml).unwrap();
+        let source = description
+            .model_variable_by_name("reference.source")
+            .unwrap();
+        assert!(
+            source.description.as_deref().unwrap().contains("0 level"),
+            "{:?}",
+            source.description
+        );
+        // Each binding sits inside its component: gear's before deck's.
+        let position = |name: &str| all.iter().position(|e| e.get("name") == Some(name));
+        let (gear, deck) = (position("gear").unwrap(), position("deck").unwrap());
+        let (source_at, offset_at) = (
+            position("reference.source").unwrap(),
+            position("timeOffset").unwrap(),
+        );
+        assert!(gear < source_at && source_at < deck && deck < offset_at);
+    }
+
+    #[test]
+    fn landing_archive_holds_the_ssd_and_both_fmus() {
+        let fake_fmu = |id: &str| Ok(format!("zip of {id}").into_bytes());
+        let path = temp_path("landing.ssp");
+        FLEXGEAR_LANDING_ON_DECK.write_ssp(&path, fake_fmu).unwrap();
+        let mut archive = zip::ZipArchive::new(std::fs::File::open(&path).unwrap()).unwrap();
+        let names: Vec<_> = archive.file_names().map(str::to_owned).collect();
+        assert_eq!(
+            names,
+            [
+                "SystemStructure.ssd",
+                "resources/FlexGearLanding.fmu",
+                "resources/DeckMotion.fmu"
+            ]
+        );
+        let mut read = |name: &str| {
+            let mut bytes = Vec::new();
+            let mut entry = archive.by_name(name).unwrap();
+            entry.read_to_end(&mut bytes).unwrap();
+            bytes
+        };
+        let ssd = FLEXGEAR_LANDING_ON_DECK.write_ssd().unwrap();
+        assert_eq!(read(SSD_ENTRY), ssd.as_bytes());
+        assert_eq!(
+            read("resources/FlexGearLanding.fmu"),
+            b"zip of FlexGearLanding"
+        );
+        std::fs::remove_file(&path).unwrap();
+    }
+
+    #[test]
+    fn systems_have_distinct_names() {
+        let mut names: Vec<_> = SYSTEMS.iter().map(|s| s.name).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), SYSTEMS.len());
+    }
+
+    #[test]
+    fn a_parameter_that_is_not_finite_is_refused_by_name() {
+        let deck = Component {
+            parameters: Box::leak(Box::new([Parameter {
+                name: "timeOffset",
+                value: ParameterValue::Real(f64::INFINITY),
+            }])),
+            ..FLEXGEAR_LANDING_ON_DECK.components[1]
+        };
+        let gear = Component {
+            ..FLEXGEAR_LANDING_ON_DECK.components[0]
+        };
+        let system = SystemStructure {
+            components: Box::leak(Box::new([gear, deck])),
+            ..FLEXGEAR_LANDING_ON_DECK
+        };
+        assert_eq!(
+            system.write_ssd().unwrap_err(),
+            "FlexGearLandingOnDeck: parameter `deck.timeOffset` needs a finite value, got inf"
+        );
     }
 
     /// One bad connection each, as `'static` data like the shipped system.
