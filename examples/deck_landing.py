@@ -324,8 +324,9 @@ def slide(run: LandingRun) -> np.ndarray:
 
 
 def plot_landing(run: LandingRun, path: str | os.PathLike) -> None:
-    """Heights (deck spot, fuselage, feet), roll (deck, fuselage, relative), foot normal forces,
-    leg stress ratios and the gear's slide along the deck over time, stacked, into a PNG/SVG/PDF."""
+    """Heights (deck spot, fuselage, feet), the fuselage's clearance above the deck, roll (deck,
+    fuselage, relative), foot normal forces, leg stress ratios and the gear's slide along the deck
+    over time, stacked, into a PNG/SVG/PDF."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -334,7 +335,7 @@ def plot_landing(run: LandingRun, path: str | os.PathLike) -> None:
     deg = 180.0 / math.pi
     t = run.time
     touchdown = run.final("landing.touchdownTime")
-    fig, axes = plt.subplots(5, 1, figsize=(9, 12.5), sharex=True, constrained_layout=True)
+    fig, axes = plt.subplots(6, 1, figsize=(9, 14.5), sharex=True, constrained_layout=True)
     mode = "passive gear" if run.passive else "active gear (levelling)"
     fig.suptitle(f"FlexGearLanding on DeckMotion: {mode}, sea window timeOffset = {run.time_offset:g} s", fontsize=12)
 
@@ -347,19 +348,25 @@ def plot_landing(run: LandingRun, path: str | os.PathLike) -> None:
     ax.set_title("Heights (inertial, y up)", fontsize=10, loc="left")
 
     ax = axes[1]
+    ax.plot(t, 1e3 * run["fuselage.deckClearance"], color="tab:red", label="fuselage.deckClearance")
+    ax.set_ylim(bottom=0.0)
+    ax.set_ylabel("clearance [mm]")
+    ax.set_title("Fuselage's lowest point above the deck (0: it hits the deck)", fontsize=10, loc="left")
+
+    ax = axes[2]
     ax.plot(t, deg * run["deck.roll"], color="tab:blue", label="deck roll deck.roll (= -roll)")
     ax.plot(t, deg * run["fuselage.roll"], color="tab:red", label="fuselage roll")
     ax.plot(t, deg * run["fuselage.rollRelativeToDeck"], color="tab:purple", label="fuselage relative to deck")
     ax.set_ylabel("roll [deg]")
     ax.set_title("Roll (counter-clockwise seen from astern)", fontsize=10, loc="left")
 
-    ax = axes[2]
+    ax = axes[3]
     ax.plot(t, run["footR.normalForce"], color="tab:green", label="right foot")
     ax.plot(t, run["footL.normalForce"], color="tab:olive", ls="--", label="left foot")
     ax.set_ylabel("normal force [N]")
     ax.set_title("Deck normal force on the feet", fontsize=10, loc="left")
 
-    ax = axes[3]
+    ax = axes[4]
     ax.plot(t, run["legR.stressRatio"], color="tab:green", label="right leg")
     ax.plot(t, run["legL.stressRatio"], color="tab:olive", ls="--", label="left leg")
     ax.axhline(1.0, color="black", lw=0.8, ls=":", label="yield (ratio 1)")
@@ -367,7 +374,7 @@ def plot_landing(run: LandingRun, path: str | os.PathLike) -> None:
     ax.set_ylabel("stress ratio [1]")
     ax.set_title("Leg stress over allowable stress", fontsize=10, loc="left")
 
-    ax = axes[4]
+    ax = axes[5]
     ax.plot(t, 1e3 * slide(run), color="tab:brown", label="slide of the contact midpoint along the deck")
     ax.axhline(1e3 * run.final("landing.maxSlide"), color="tab:brown", lw=0.8, ls=":", label="landing.maxSlide (FMU)")
     ax.set_ylabel("slide [mm]")

@@ -17,8 +17,8 @@ What is exact and what is drawn:
   shape of a cantilever under a tip load, an interpolation between the exact root and foot,
   not the chain's own shape.
 
-Feet are coloured by contact state: grey in the air, green sticking (in contact, |slip| below
-`STICK_SLIP_VELOCITY`), red sliding.
+Feet are coloured by contact state (`footR.inContact`, `footR.slipVelocity`): grey in the air,
+green sticking (in contact, |slip| below `STICK_SLIP_VELOCITY`), red sliding.
 """
 
 from __future__ import annotations
@@ -29,9 +29,11 @@ import os
 import numpy as np
 
 # A foot in contact whose contact point moves along the deck slower than this is drawn as
-# sticking: the LuGre bristles let a sticking foot creep at micro-metres per second, a sliding one
-# moves at centimetres per second and more (friction.stribeckVelocity is 0.01 m/s by default).
-STICK_SLIP_VELOCITY = 1e-3  # m/s
+# sticking. A sticking LuGre foot still creeps: its bristles deflect by up to mu_s/sigma0 = 70 um
+# (the defaults) and the legs' load oscillates at about 12 Hz, so the contact point moves at
+# 2 pi · 12 Hz · 70 um ≈ 5 mm/s without slipping; gross sliding is faster than the Stribeck
+# velocity (friction.stribeckVelocity, 10 mm/s by default), which is the threshold.
+STICK_SLIP_VELOCITY = 0.01  # m/s
 # Points per drawn leg curve: smooth at any zoom of a 0.4 m leg.
 LEG_POINTS = 40
 # Half length of the drawn deck line [m]: a 2 m wide helideck patch around the spot.
@@ -41,7 +43,8 @@ VIEW_MARGIN = 0.12
 # Extra room below the deck for the legend and the readings [m].
 TEXT_ROOM = 0.2
 
-COLOURS = {"air": "0.55", "stick": "tab:green", "slide": "tab:red"}
+# Saturated and far apart, so that the GIF's palette keeps them apart.
+COLOURS = {"air": "#9a9a9a", "stick": "#00b000", "slide": "#e00000"}
 
 
 def leg_frames(run, k: int) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
@@ -137,7 +140,7 @@ class _Scene:
             ax.add_patch(foot)
         # Legend proxies for the foot colours.
         for state, label in (("air", "foot in the air"), ("stick", "foot sticking"), ("slide", "foot sliding")):
-            ax.plot([], [], "o", color=COLOURS[state], mec="black", label=label)
+            ax.plot([], [], "o", color=COLOURS[state], mec="black", ms=8, label=label)
         ax.plot([], [], color="tab:orange", lw=2.5, label="leg (cubic between root and foot)")
         ax.legend(fontsize=7, loc="lower right", framealpha=0.9)
         self.text = ax.text(0.01, 0.01, "", transform=ax.transAxes, va="bottom", ha="left", fontsize=8, family="monospace",
@@ -182,9 +185,16 @@ class _Scene:
             f"deck roll {deg * phi:+6.2f} deg   fuselage roll {deg * theta:+6.2f} deg\n"
             f"normal force R {run['footR.normalForce'][k]:6.1f} N   L {run['footL.normalForce'][k]:6.1f} N\n"
             f"stress ratio R {run['legR.stressRatio'][k]:5.3f}     L {run['legL.stressRatio'][k]:5.3f}\n"
-            f"slip R {1e3 * run['footR.slipVelocity'][k]:+8.2f} mm/s   L {1e3 * run['footL.slipVelocity'][k]:+8.2f} mm/s"
+            f"slip R {_slip_text(run, k, 'R')}   L {_slip_text(run, k, 'L')}"
         )
         return [self.deck, self.spot, self.fuselage, self.axis, self.up, *self.legs.values(), *self.feet.values(), self.text]
+
+
+def _slip_text(run, k: int, side: str) -> str:
+    """The foot's slip in mm/s, or `in the air`."""
+    if run[f"foot{side}.inContact"][k] < 0.5:
+        return "  in the air"
+    return f"{1e3 * run[f'foot{side}.slipVelocity'][k]:+7.1f} mm/s"
 
 
 def _figure_size(run, width: float) -> tuple[float, float]:
