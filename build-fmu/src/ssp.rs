@@ -460,9 +460,7 @@ impl SsdWriter {
                 ParameterValue::Integer(v) => {
                     self.empty("ssv:Integer", &[("value", &v.to_string())])?
                 }
-                ParameterValue::Real(v) => {
-                    self.empty("ssv:Real", &[("value", &v.to_string())])?
-                }
+                ParameterValue::Real(v) => self.empty("ssv:Real", &[("value", &v.to_string())])?,
             }
             self.close("ssv:Parameter")?;
         }
@@ -860,7 +858,11 @@ mod tests {
             .filter(|(_, e)| e.name == "ssv:Parameter")
             .map(|(i, p)| {
                 let value = &all[i + 1];
-                (p.get("name").unwrap(), value.name.as_str(), value.get("value").unwrap())
+                (
+                    p.get("name").unwrap(),
+                    value.name.as_str(),
+                    value.get("value").unwrap(),
+                )
             })
             .collect();
         let offset = LANDING_TIME_OFFSET.to_string();
