@@ -386,9 +386,10 @@ def plot_landing(run: LandingRun, path: str | os.PathLike) -> None:
             ax.axvline(touchdown, color="grey", lw=0.8, ls="-.")
         ax.grid(True, lw=0.4, alpha=0.6)
         ax.legend(fontsize=8, loc="best")
-    axes[0].annotate(
-        f"touchdown {touchdown:.3f} s", xy=(touchdown, 0.02), xycoords=("data", "axes fraction"), fontsize=8, color="grey"
-    )
+    if touchdown >= 0:
+        axes[0].annotate(
+            f" touchdown {touchdown:.3f} s", xy=(touchdown, 0.02), xycoords=("data", "axes fraction"), fontsize=8, color="grey"
+        )
     axes[-1].set_xlim(t[0], t[-1])
     fig.savefig(path, dpi=110)
     plt.close(fig)
