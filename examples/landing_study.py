@@ -392,19 +392,22 @@ class Master:
     reset (or made anew) before each run and every buffer is overwritten.
     """
 
-    def __init__(self, gear_dir: str, deck_dir: str, settings: Settings, instance_tag: str = "") -> None:
+    def __init__(self, gear_dir: str | None, deck_dir: str, settings: Settings, instance_tag: str = "") -> None:
+        """`gear_dir` None gives the deck half alone (`record_deck`), for checking the deck coupling."""
         self.settings = settings
         self.deck = _Instance(deck_dir, f"deck{instance_tag}")
-        self.gear = _Instance(gear_dir, f"gear{instance_tag}")
         n_in = len(DECK_TO_GEAR)
         self.n_in = n_in
         self.deck_out = (ctypes.c_uint * n_in)(*self.deck.vr([d for d, _, _ in DECK_TO_GEAR]))
-        self.gear_in = (ctypes.c_uint * n_in)(*self.gear.vr([g for _, g, _ in DECK_TO_GEAR]))
         self.order = (ctypes.c_int * n_in)(*([1] * n_in))
         self.signs = np.array([s for _, _, s in DECK_TO_GEAR])
-        self.metric_vrs = self.gear.vr([m for m, _ in METRICS])
-        self.tipped_vr = self.gear.vr([TIPPED_OVER])
-        self.enabled_vr = self.gear.vr(["controller.enabled"])
+        self.gear = None
+        if gear_dir is not None:
+            self.gear = _Instance(gear_dir, f"gear{instance_tag}")
+            self.gear_in = (ctypes.c_uint * n_in)(*self.gear.vr([g for _, g, _ in DECK_TO_GEAR]))
+            self.metric_vrs = self.gear.vr([m for m, _ in METRICS])
+            self.tipped_vr = self.gear.vr([TIPPED_OVER])
+            self.gear.vr(["controller.enabled", "init.sinkRate", "init.lateralVelocity", "init.roll"])
 
         steps, deck_steps = settings.steps, settings.deck_steps
         # Communication points t_k = k h (no accumulated rounding) and the steps between them.
@@ -555,6 +558,8 @@ class Master:
 
     def close(self) -> None:
         for instance in (self.gear, self.deck):
+            if instance is None:
+                continue
             with contextlib.suppress(Exception):
                 instance.slave.freeInstance()
 
@@ -642,7 +647,10 @@ def _run_samples(master: Master, index: int, samples: list[dict], extras, profil
     master.profile, master.step_time = profile, 0.0
     rows = []
     for sample in samples:
-        rows += master.land(sample, (extras or {}).get(int(sample["landing"])))
+        extra = dict((extras or {}).get(int(sample["landing"]), {}))
+        # Design columns in `extras` replace the sample's; the rest are gear start values.
+        sample = {**sample, **{k: extra.pop(k) for k in DESIGN_COLUMNS[1:] if k in extra}}
+        rows += master.land(sample, extra)
     timing = dict(master.timing)
     timing["gear_do_step"] = master.step_time
     timing["task_wall"] = time.perf_counter() - wall
@@ -792,8 +800,10 @@ def run_study(
 ) -> StudyResult:
     """Run (or resume) the study in `out` on the Dask `client`; returns the sorted table.
 
-    `extras` maps a landing index to additional start values of the gear (tests use it to
-    force a failure); they are part of the sample, not of the worker.
+    `extras` maps a landing index to changes of that landing: design columns (e.g.
+    `sea_state`) replace the sample's, other names are additional start values of the gear.
+    Tests use it to force failures; it is part of the samples (and of the manifest), never of
+    the worker.
     """
     from distributed import as_completed
 
