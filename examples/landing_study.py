@@ -860,6 +860,10 @@ def run_study(
                     bar.update(len(settings.chunk_range(index)))
                 if on_chunk is not None:
                     on_chunk(index)
+        except BaseException:
+            # Interrupted (Ctrl-C, a failed chunk): stop the rest; the written chunks stay.
+            client.cancel(futures)
+            raise
         finally:
             if bar is not None:
                 bar.close()
@@ -943,7 +947,7 @@ def plot_success(table: pd.DataFrame, path: Path, max_slide: float) -> None:
     left.set_ylim(-3, 103)
     left.set_title("Success rate against sink rate")
     left.grid(alpha=0.3)
-    left.legend(fontsize=8, ncol=2, loc="lower left")
+    left.legend(fontsize=8, ncol=2, loc="best")
     width = 0.38
     for offset, active in ((-width / 2, True), (width / 2, False)):
         label, _, _ = GEAR_STYLE[active]
@@ -994,7 +998,7 @@ def plot_distributions(table: pd.DataFrame, path: Path, max_slide: float) -> Non
         ax.set_xlabel(xlabel)
         ax.set_ylabel("runs")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="best")
     fig.suptitle("Active against passive gear, same landings (the last bin holds the tail above the 99.5th percentile)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -1160,14 +1164,17 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--workers", type=_positive_int, default=None, help="local Dask workers, one thread each (default: one per core)")
     parser.add_argument("--chunk", type=_positive_int, default=DEFAULT_CHUNK, help="landings per Dask task (default %(default)s)")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output directory (default target/study)")
-    parser.add_argument("--scheduler", metavar="ADDRESS", help="address of a running Dask scheduler, e.g. tcp://10.0.0.1:8786, instead of a local cluster")
+    parser.add_argument("--scheduler", metavar="ADDRESS", help="address of a running Dask scheduler, e.g. tcp://HOST:8786, instead of a local cluster")
     parser.add_argument("--max-slide", type=_positive_float, default=DEFAULT_MAX_SLIDE, help="largest slide of a safe landing [m] (default %(default)s)")
     parser.add_argument("--deck-step", type=_positive_float, default=DECK_STEP, help="DeckMotion's communication step [s], interpolated onto the gear's 1 ms steps (default %(default)s)")
     parser.add_argument("--fmu-dir", type=Path, default=None, help="directory of FlexGearLanding.fmu and DeckMotion.fmu (default target/fmu)")
     parser.add_argument("--profile", action="store_true", help="also time every fmi2DoStep of the gear (FMU against Python time)")
+    parser.add_argument("--bench", action="store_true", help="benchmark: run the study on 1 worker and on --workers in temporary directories and print landings/s, the speed-up and the time split")
     parser.add_argument("--no-plots", action="store_true", help="skip the figures and the worst landing's re-run")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
+    if args.bench and args.scheduler:
+        parser.error("--bench measures local clusters; it does not take --scheduler")
     if args.scheduler and args.workers is not None:
         parser.error("--workers sizes the local cluster; with --scheduler the cluster's own workers are used")
     try:
@@ -1175,6 +1182,41 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     except ValueError as e:
         parser.error(str(e))
     return args
+
+
+def _local_client(workers: int):
+    from distributed import Client, LocalCluster
+
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    return cluster, Client(cluster)
+
+
+def bench(args: argparse.Namespace, settings: Settings, fmus: dict[str, bytes]) -> int:
+    """The same study on 1 worker and on `--workers` (default: one per core), in temporary
+    directories: landings per second, the speed-up and the time split. Figures only."""
+    workers = args.workers or os.cpu_count() or 1
+    figures = {}
+    for count in sorted({1, workers}):
+        out = Path(tempfile.mkdtemp(prefix=f"landing-bench-{count}-"))
+        cluster, client = _local_client(count)
+        try:
+            client.wait_for_workers(count)
+            result = run_study(settings, out, client=client, fmus=fmus, max_slide=args.max_slide,
+                               progress=not args.no_progress, profile=args.profile)
+        finally:
+            client.close()
+            cluster.close()
+            shutil.rmtree(out, ignore_errors=True)
+        figures[count] = result.wall_time
+        print(f"--- {count} worker{'s' if count > 1 else ''}")
+        print(timing_report(result, settings))
+    if workers > 1:
+        print(f"speed-up from 1 to {workers} workers: {figures[1] / figures[workers]:.2f}x "
+              f"({settings.landings / figures[1]:.2f} -> {settings.landings / figures[workers]:.2f} landings/s)")
+    per_landing = figures[workers] / settings.landings
+    print(f"10,000 landings at this rate on {workers} workers: {10000 * per_landing / 60:.1f} min "
+          f"(extrapolated from {settings.landings})")
+    return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -1185,21 +1227,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     except FileNotFoundError as e:
         print(f"landing_study: error: {e}", file=sys.stderr)
         return 1
-    from distributed import Client, LocalCluster
+    if args.bench:
+        return bench(args, settings, fmus)
+    from distributed import Client
 
     cluster = None
     if args.scheduler:
         client = Client(args.scheduler)
     else:
-        workers = args.workers or os.cpu_count() or 1
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
-        client = Client(cluster)
+        cluster, client = _local_client(args.workers or os.cpu_count() or 1)
     try:
         result = run_study(settings, args.out, client=client, fmus=fmus, max_slide=args.max_slide,
                            progress=not args.no_progress, profile=args.profile)
     except StudyError as e:
         print(f"landing_study: error: {e}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        done = len(finished_chunks(args.out, settings))
+        print(f"\nlanding_study: interrupted; {done} of {settings.chunks} chunks are written in {args.out / 'chunks'}: "
+              "the same command resumes from them", file=sys.stderr)
+        return 130
     finally:
         client.close()
         if cluster is not None:
@@ -1207,19 +1254,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     table = result.table
     table_summary = summary(table, args.max_slide)
     table_summary.to_csv(args.out / "summary.csv", index=False, float_format="%.4g")
-    with pd.option_context("display.width", 200, "display.max_columns", 30, "display.float_format", "{:.3g}".format):
+    with pd.option_context("display.width", 250, "display.max_columns", 30, "display.float_format", "{:.3g}".format):
         print(table_summary.to_string(index=False))
     print(f"wrote {args.out / 'landings.parquet'} ({len(table)} runs) and {args.out / 'summary.csv'}")
     print(timing_report(result, settings))
     if not args.no_plots:
         plot_success(table, args.out / "success_rate.png", args.max_slide)
         plot_distributions(table, args.out / "active_vs_passive.png", args.max_slide)
+        written = ["success_rate.png", "active_vs_passive.png"]
         worst = worst_landing(table, args.max_slide)
         if worst is not None:
             sample = design(settings.landings, settings.seed).iloc[worst].to_dict()
             record = record_landing(sample, fmus, settings)
             plot_history(record, sample, args.out / "worst_landing.png")
-        print(f"wrote {args.out}/success_rate.png, active_vs_passive.png, worst_landing.png")
+            written.append("worst_landing.png")
+        print(f"wrote {', '.join(str(args.out / name) for name in written)}")
     return 0
 
 

@@ -421,14 +421,14 @@ def test_killed_worker_costs_only_its_chunk(tmp_path, small_study, fmus):
     settings = ls.Settings(landings=SMALL_LANDINGS, seed=11, chunk=2)
     cluster, client = _cluster(2)
     try:
-        pids = list(client.run(os.getpid).values())
         killed = []
 
         def kill_one(_index):
             if not killed:
                 # The other worker is in the middle of a chunk: kill it, not the idle one.
                 busy = client.processing()
-                victims = [client.scheduler_info()["workers"][w]["pid"] for w, tasks in busy.items() if tasks] or pids
+                pid_of = client.run(os.getpid)
+                victims = [pid_of[w] for w, tasks in busy.items() if tasks] or list(pid_of.values())
                 os.kill(victims[0], signal.SIGKILL)
                 killed.append(victims[0])
 
