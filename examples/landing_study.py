@@ -1166,6 +1166,7 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output directory (default target/study)")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="address of a running Dask scheduler, e.g. tcp://HOST:8786, instead of a local cluster")
     parser.add_argument("--max-slide", type=_positive_float, default=DEFAULT_MAX_SLIDE, help="largest slide of a safe landing [m] (default %(default)s)")
+    parser.add_argument("--step", type=_positive_float, default=STEP, help="the landing model's communication step [s] (default %(default)s, its default experiment step)")
     parser.add_argument("--deck-step", type=_positive_float, default=DECK_STEP, help="DeckMotion's communication step [s], interpolated onto the gear's 1 ms steps (default %(default)s)")
     parser.add_argument("--fmu-dir", type=Path, default=None, help="directory of FlexGearLanding.fmu and DeckMotion.fmu (default target/fmu)")
     parser.add_argument("--profile", action="store_true", help="also time every fmi2DoStep of the gear (FMU against Python time)")
@@ -1178,7 +1179,7 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     if args.scheduler and args.workers is not None:
         parser.error("--workers sizes the local cluster; with --scheduler the cluster's own workers are used")
     try:
-        Settings(landings=args.landings, seed=args.seed, chunk=args.chunk, deck_step=args.deck_step).validate()
+        Settings(landings=args.landings, seed=args.seed, chunk=args.chunk, step=args.step, deck_step=args.deck_step).validate()
     except ValueError as e:
         parser.error(str(e))
     return args
@@ -1221,7 +1222,7 @@ def bench(args: argparse.Namespace, settings: Settings, fmus: dict[str, bytes]) 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = parse_args(argv)
-    settings = Settings(landings=args.landings, seed=args.seed, chunk=args.chunk, deck_step=args.deck_step)
+    settings = Settings(landings=args.landings, seed=args.seed, chunk=args.chunk, step=args.step, deck_step=args.deck_step)
     try:
         fmus = read_fmus(args.fmu_dir)
     except FileNotFoundError as e:
