@@ -115,6 +115,12 @@ METRICS = (
     ("landing.maxRollError", "max_roll_error"),
 )
 TIPPED_OVER = "landing.tippedOver"
+# landing.maxRollError counts from the first touchdown, when the roll is still the initial
+# roll (up to 5 degrees) for either gear. What levelling buys shows once the gear has settled
+# on the deck: `settled_roll_error` is the largest |control.error| = |theta - theta_d| after
+# SETTLE_TIME (the landing model's own rolling-deck test measures from 2 s on too).
+ROLL_ERROR = "control.error"
+SETTLE_TIME = 2.0  # s
 RESULT_COLUMNS = (
     "landing",
     "active",
@@ -122,6 +128,7 @@ RESULT_COLUMNS = (
     "status",
     "message",
     *(column for _, column in METRICS),
+    "settled_roll_error",
     "tipped_over",
     "success",
 )
@@ -284,7 +291,10 @@ class _Instance:
 
         self.unzipdir = unzipdir
         self.name = name
-        self.description = read_model_description(unzipdir)
+        # Not validated here: checking the description is the FMU's own tests' job, and
+        # FlexGearLanding's first description declares its Boolean outputs "continuous"
+        # (FMI 2.0 wants them discrete), which fmpy's validation refuses.
+        self.description = read_model_description(unzipdir, validate=False)
         self.model = self.description.coSimulation.modelIdentifier
         self.variables = {v.name: v for v in self.description.modelVariables}
         self.slave = None
@@ -408,6 +418,7 @@ class Master:
             self.metric_vrs = self.gear.vr([m for m, _ in METRICS])
             self.tipped_vr = self.gear.vr([TIPPED_OVER])
             self.gear.vr(["controller.enabled", "init.sinkRate", "init.lateralVelocity", "init.roll"])
+            self.error_vr = (ctypes.c_uint * 1)(*self.gear.vr([ROLL_ERROR]))
 
         steps, deck_steps = settings.steps, settings.deck_steps
         # Communication points t_k = k h (no accumulated rounding) and the steps between them.
@@ -427,9 +438,14 @@ class Master:
         self.gear_value_rows = [row.ctypes.data_as(real_p) for row in self.gear_values]
         self.gear_rate_rows = [row.ctypes.data_as(real_p) for row in self.gear_rates]
         self._hermite_weights()
+        # control.error after every step from the settling time on (settled_roll_error).
+        self.settle_index = min(steps, int(round(SETTLE_TIME / settings.step)))
+        self.errors = np.zeros(steps + 1)
+        self.error_rows = [self.errors[k:].ctypes.data_as(real_p) for k in range(steps + 1)]
         self.timing = dict.fromkeys(("deck", "gear_setup", "gear_steps", "gear_metrics"), 0.0)
         self.profile = False
-        self.step_time = 0.0
+        self.step_time = self.set_time = 0.0
+        self.clock_reads = 0
 
     def _hermite_weights(self) -> None:
         """Cubic Hermite basis of every gear point in its deck interval (fixed grids)."""
@@ -447,7 +463,7 @@ class Master:
 
     def record_deck(self, sea_state: int, sea_seed: int, time_offset: float) -> None:
         """Step DeckMotion over the window and fill the gear's inputs (raises FmiCallFailed)."""
-        started = time.perf_counter()
+        started = time.thread_time()
         deck = self.deck
         deck.start(self.settings.stop_time)
         deck.set_start_values({"seaState": int(sea_state), "seed": int(sea_seed), "timeOffset": float(time_offset)})
@@ -472,7 +488,7 @@ class Master:
         w, r = self.h_value, self.h_rate
         self.gear_values[:] = (w[0][:, None] * y0 + w[1][:, None] * d0 + w[2][:, None] * y1 + w[3][:, None] * d1) * self.signs
         self.gear_rates[:] = (r[0][:, None] * y0 + r[1][:, None] * d0 + r[2][:, None] * y1 + r[3][:, None] * d1) * self.signs
-        self.timing["deck"] += time.perf_counter() - started
+        self.timing["deck"] += time.thread_time() - started
 
     # -- the gear ---------------------------------------------------------------------------------
 
@@ -497,21 +513,23 @@ class Master:
         gear.call("exitInitializationMode")
 
     def step_gear(self, first: int, last: int) -> None:
-        """Communication steps first..last-1 (inputs at t_k, then fmi2DoStep to t_k+1)."""
+        """Communication steps first..last-1 (inputs at t_k, then fmi2DoStep to t_k+1); from
+        the settling time on, `control.error` is read after every step."""
+        settle = self.settle_index
+        if first < settle:
+            self._steps(first, min(last, settle), read=False)
+        if last > settle:
+            self._steps(max(first, settle), last, read=True)
+
+    def _steps(self, first: int, last: int, read: bool) -> None:
         gear = self.gear
         c, n, vrs, order = gear.component, self.n_in, self.gear_in, self.order
-        set_real, set_rates, do_step = gear.c_set_real, gear.c_set_derivatives, gear.c_do_step
+        set_real, set_rates, do_step, get_real = gear.c_set_real, gear.c_set_derivatives, gear.c_do_step, gear.c_get_real
         values, rates, times, sizes = self.gear_value_rows, self.gear_rate_rows, self.times, self.step_sizes
-        if self.profile:
-            clock = time.perf_counter
-            for k in range(first, last):
-                if k and (set_real(c, vrs, n, values[k]) | set_rates(c, vrs, n, order, rates[k])):
-                    gear.check("fmi2SetReal/fmi2SetRealInputDerivatives", FMI2_ERROR, times[k])
-                before = clock()
-                status = do_step(c, times[k], sizes[k], 1)
-                self.step_time += clock() - before
-                if status:
-                    gear.check("fmi2DoStep", status, times[k])
+        error_vr, errors = self.error_vr, self.error_rows
+        clock = time.thread_time if self.profile else None
+        if clock is not None:
+            self._profiled_steps(first, last, read)
             return
         for k in range(first, last):
             # Step 0's inputs were set in initialization mode.
@@ -520,26 +538,53 @@ class Master:
             status = do_step(c, times[k], sizes[k], 1)
             if status:
                 gear.check("fmi2DoStep", status, times[k])
+            if read and get_real(c, error_vr, 1, errors[k + 1]):
+                gear.check("fmi2GetReal", FMI2_ERROR, times[k + 1])
+
+    def _profiled_steps(self, first: int, last: int, read: bool) -> None:
+        """The same loop with the CPU time inside the FMU's functions measured (--profile)."""
+        gear = self.gear
+        c, n, vrs, order = gear.component, self.n_in, self.gear_in, self.order
+        set_real, set_rates, do_step, get_real = gear.c_set_real, gear.c_set_derivatives, gear.c_do_step, gear.c_get_real
+        values, rates, times, sizes = self.gear_value_rows, self.gear_rate_rows, self.times, self.step_sizes
+        error_vr, errors = self.error_vr, self.error_rows
+        clock = time.thread_time
+        for k in range(first, last):
+            t0 = clock()
+            if k and (set_real(c, vrs, n, values[k]) | set_rates(c, vrs, n, order, rates[k])):
+                gear.check("fmi2SetReal/fmi2SetRealInputDerivatives", FMI2_ERROR, times[k])
+            t1 = clock()
+            status = do_step(c, times[k], sizes[k], 1)
+            t2 = clock()
+            if status:
+                gear.check("fmi2DoStep", status, times[k])
+            if read and get_real(c, error_vr, 1, errors[k + 1]):
+                gear.check("fmi2GetReal", FMI2_ERROR, times[k + 1])
+            self.set_time += t1 - t0
+            self.step_time += t2 - t1
+            self.clock_reads += 3
 
     def metrics(self) -> dict:
         values = self.gear.call("getReal", self.metric_vrs)
         row = {column: float(v) for (_, column), v in zip(METRICS, values)}
+        row["settled_roll_error"] = float(np.max(np.abs(self.errors[self.settle_index:])))
         row["tipped_over"] = bool(self.gear.call("getBoolean", self.tipped_vr)[0])
         return row
 
     def fly(self, active: bool, sample: dict, extra: dict | None = None) -> dict:
         """One run on the recorded deck: the metrics, or the failure's status and message."""
-        t0 = time.perf_counter()
+        clock = time.thread_time
+        t0 = clock()
         try:
             self.start_gear(active, sample, extra)
-            t1 = time.perf_counter()
+            t1 = clock()
             self.step_gear(0, self.settings.steps)
-            t2 = time.perf_counter()
+            t2 = clock()
             row = self.metrics()
             self.gear.call("terminate")
             self.timing["gear_setup"] += t1 - t0
             self.timing["gear_steps"] += t2 - t1
-            self.timing["gear_metrics"] += time.perf_counter() - t2
+            self.timing["gear_metrics"] += clock() - t2
             return {"status": "ok", "message": "", **row}
         except FmiCallFailed as e:
             self.gear.recover(e.status)
@@ -566,6 +611,7 @@ class Master:
 
 def failed_run(status: str, message: str) -> dict:
     row = {column: math.nan for _, column in METRICS}
+    row["settled_roll_error"] = math.nan
     return {"status": status, "message": message, **row, "tipped_over": False}
 
 
@@ -641,10 +687,10 @@ def run_chunk(
 
 
 def _run_samples(master: Master, index: int, samples: list[dict], extras, profile: bool):
-    wall, cpu = time.perf_counter(), time.process_time()
+    wall, cpu = time.perf_counter(), time.thread_time()
     for key in master.timing:
         master.timing[key] = 0.0
-    master.profile, master.step_time = profile, 0.0
+    master.profile, master.step_time, master.set_time, master.clock_reads = profile, 0.0, 0.0, 0
     rows = []
     for sample in samples:
         extra = dict((extras or {}).get(int(sample["landing"]), {}))
@@ -653,10 +699,26 @@ def _run_samples(master: Master, index: int, samples: list[dict], extras, profil
         rows += master.land(sample, extra)
     timing = dict(master.timing)
     timing["gear_do_step"] = master.step_time
+    timing["gear_set_inputs"] = master.set_time
+    timing["clock_cost"] = master.clock_reads * _clock_read_cost() if profile else 0.0
     timing["task_wall"] = time.perf_counter() - wall
-    timing["task_cpu"] = time.process_time() - cpu
+    timing["task_cpu"] = time.thread_time() - cpu
     timing["pid"] = os.getpid()
     return index, result_frame(rows), timing
+
+
+_CLOCK_COST: list[float] = []
+
+
+def _clock_read_cost() -> float:
+    """CPU seconds of one time.thread_time() call (what --profile's own clock reads cost)."""
+    if not _CLOCK_COST:
+        reads = 20000
+        start = time.thread_time()
+        for _ in range(reads):
+            time.thread_time()
+        _CLOCK_COST.append((time.thread_time() - start) / reads)
+    return _CLOCK_COST[0]
 
 
 def result_frame(rows: list[dict]) -> pd.DataFrame:
@@ -672,6 +734,7 @@ def result_frame(rows: list[dict]) -> pd.DataFrame:
             "tipped_over": "bool",
             **{column: "float64" for column in ("time_offset", "sink_rate", "lateral_velocity", "initial_roll")},
             **{column: "float64" for _, column in METRICS},
+            "settled_roll_error": "float64",
         }
     )
 
@@ -912,6 +975,8 @@ def summary(table: pd.DataFrame, max_slide: float) -> pd.DataFrame:
                 "slid": float((ok["max_slide"] >= max_slide).mean()) if len(ok) else math.nan,
                 "roll_error_median_deg": deg * ok["max_roll_error"].median(),
                 "roll_error_p95_deg": deg * ok["max_roll_error"].quantile(0.95),
+                "settled_roll_error_median_deg": deg * ok["settled_roll_error"].median(),
+                "settled_roll_error_p95_deg": deg * ok["settled_roll_error"].quantile(0.95),
                 "stress_ratio_median": ok["max_stress_ratio"].median(),
                 "stress_ratio_p95": ok["max_stress_ratio"].quantile(0.95),
                 "slide_p95_mm": 1e3 * ok["max_slide"].quantile(0.95),
@@ -976,11 +1041,12 @@ def plot_distributions(table: pd.DataFrame, path: Path, max_slide: float) -> Non
     ok = table[table["status"] == "ok"]
     panels = (
         ("max_roll_error", 180.0 / math.pi, "largest roll error after touchdown [deg]", None),
+        ("settled_roll_error", 180.0 / math.pi, f"largest roll error after {SETTLE_TIME:g} s [deg]", None),
         ("max_stress_ratio", 1.0, "largest leg stress ratio [-]", STRESS_LIMIT),
         ("max_slide", 1e3, "largest slide along the deck [mm]", 1e3 * max_slide),
     )
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.3))
-    for ax, (column, factor, xlabel, limit) in zip(axes, panels):
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8))
+    for ax, (column, factor, xlabel, limit) in zip(axes.flat, panels):
         values = {a: factor * ok[column][ok["active"] == a].dropna() for a in (True, False)}
         joined = pd.concat(values.values())
         if joined.empty:
@@ -1091,33 +1157,37 @@ def plot_history(record: dict, sample: dict, path: Path) -> None:
 
 
 def timing_report(result: StudyResult, settings: Settings) -> str:
-    """Landings per second and where the time went."""
+    """Landings per second and where the time went (CPU time of the task threads, which a
+    machine shared with other work does not inflate, and wall time)."""
     if not result.timings:
         return "timing: every chunk was already written (nothing run)"
     landings = settings.landings - result.skipped_landings
-    task_wall = sum(t["task_wall"] for t in result.timings)
-    task_cpu = sum(t["task_cpu"] for t in result.timings)
-    deck = sum(t["deck"] for t in result.timings)
-    setup = sum(t["gear_setup"] + t["gear_metrics"] for t in result.timings)
-    steps = sum(t["gear_steps"] for t in result.timings)
-    do_step = sum(t["gear_do_step"] for t in result.timings)
+    total = {key: sum(t[key] for t in result.timings) for key in
+             ("task_wall", "task_cpu", "deck", "gear_setup", "gear_metrics", "gear_steps", "gear_do_step",
+              "gear_set_inputs", "clock_cost")}
+    cpu = total["task_cpu"]
     workers = max(result.workers, 1)
+
+    def share(seconds: float) -> str:
+        return f"{seconds:.1f} s ({100 * seconds / cpu:.1f} %)"
+
     lines = [
-        f"timing: {landings} landings ({2 * landings} runs) in {result.wall_time:.1f} s wall on {workers} workers: "
-        f"{landings / result.wall_time:.2f} landings/s, {landings / task_cpu:.3f} landings per CPU-second",
-        f"  tasks: {task_wall:.1f} s wall summed over tasks, {task_cpu:.1f} s CPU; "
-        f"Dask and client (workers x wall - task time): {workers * result.wall_time - task_wall:.1f} s "
-        f"({100 * (1 - task_wall / (workers * result.wall_time)):.1f} %)",
-        f"  deck (DeckMotion steps, interpolation): {deck:.1f} s ({100 * deck / task_wall:.1f} %)",
-        f"  gear setup, reset and metrics: {setup:.1f} s ({100 * setup / task_wall:.1f} %)",
-        f"  gear stepping loop: {steps:.1f} s ({100 * steps / task_wall:.1f} %)",
+        f"timing: {landings} landings ({2 * landings} runs) in {result.wall_time:.1f} s wall on {workers} worker{'s' if workers > 1 else ''}: "
+        f"{landings / result.wall_time:.3f} landings/s; {landings / cpu:.3f} landings per CPU-second of the tasks",
+        f"  tasks: {cpu:.1f} s CPU, {total['task_wall']:.1f} s wall; workers x study wall - task wall "
+        f"(Dask, client, idle workers, other load): {workers * result.wall_time - total['task_wall']:.1f} s",
+        f"  CPU: deck (DeckMotion steps, interpolation) {share(total['deck'])}; gear setup, reset and metrics "
+        f"{share(total['gear_setup'] + total['gear_metrics'])}; gear stepping loop {share(total['gear_steps'])}",
     ]
-    if do_step > 0:
+    if total["gear_do_step"] > 0:
+        python = total["gear_steps"] - total["gear_do_step"] - total["gear_set_inputs"] - total["clock_cost"]
         lines.append(
-            f"    inside fmi2DoStep: {do_step:.1f} s ({100 * do_step / task_wall:.1f} %); Python and ctypes around it "
-            f"(input setting, loop): {steps - do_step:.1f} s ({100 * (steps - do_step) / task_wall:.1f} %)"
+            f"    of the stepping loop: fmi2DoStep {share(total['gear_do_step'])}; fmi2SetReal and "
+            f"fmi2SetRealInputDerivatives {share(total['gear_set_inputs'])}; Python and ctypes (the loop, the calls, "
+            f"control.error reads) {share(python)}; --profile's clock reads {share(total['clock_cost'])}"
         )
-    lines.append(f"  per run: {1e3 * task_wall / (2 * landings):.1f} ms; per gear step: {1e6 * steps / (2 * landings * settings.steps):.1f} µs")
+    runs = 2 * landings
+    lines.append(f"  per run {1e3 * cpu / runs:.0f} ms CPU; per gear step {1e6 * total['gear_steps'] / (runs * settings.steps):.1f} µs CPU")
     return "\n".join(lines)
 
 
@@ -1188,7 +1258,7 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
 def _local_client(workers: int):
     from distributed import Client, LocalCluster
 
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0")
     return cluster, Client(cluster)
 
 

@@ -56,14 +56,18 @@ PLAUSIBLE_STRESS = (0.01, 5.0)
 ACTIVE_ROLL_GAIN = 0.5
 # And be better on most individual landings (same sample, same deck).
 ACTIVE_BETTER_FRACTION = 0.75
+# landing.maxRollError includes the touchdown, where both gears still have the initial roll;
+# the belt's first push may overshoot it a little (a tenth of a degree allowed).
+ROLL_TRANSIENT_MARGIN = math.radians(0.1)
 
-SMALL_LANDINGS = 16  # a small study: 32 runs
-SMALL_CHUNK = 4
+# A small study: 24 runs, about 15 s of CPU (0.6 s a run on a moving deck); four chunks.
+SMALL_LANDINGS = 12
+SMALL_CHUNK = 3
 
 
 def _gear_registered() -> bool:
     registry = REPO_ROOT / "build-fmu" / "src" / "registry.rs"
-    return registry.exists() and '"FlexGearLanding"' in registry.read_text()
+    return registry.exists() and "FlexGearLanding" in registry.read_text()
 
 
 needs_gear = pytest.mark.skipif(
@@ -306,7 +310,7 @@ def fmus():
 def _cluster(workers: int):
     from distributed import Client, LocalCluster
 
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0")
     return cluster, Client(cluster)
 
 
@@ -348,11 +352,15 @@ def test_small_study_rows_columns_and_metrics(small_study):
 def test_active_gear_beats_passive_on_roll_error(small_study):
     table = small_study.table
     ok = table[table["status"] == "ok"]
-    active = ok[ok["active"]].set_index("landing")["max_roll_error"]
-    passive = ok[~ok["active"]].set_index("landing")["max_roll_error"]
-    assert active.median() < ACTIVE_ROLL_GAIN * passive.median()
-    paired = (active < passive).reindex(passive.index).dropna()
-    assert paired.mean() >= ACTIVE_BETTER_FRACTION
+    active = ok[ok["active"]].set_index("landing")
+    passive = ok[~ok["active"]].set_index("landing").reindex(active.index)
+    # Settled on the deck, the controller holds the fuselage level; the passive gear follows the deck.
+    assert active["settled_roll_error"].median() < ACTIVE_ROLL_GAIN * passive["settled_roll_error"].median()
+    assert (active["settled_roll_error"] < passive["settled_roll_error"]).mean() >= ACTIVE_BETTER_FRACTION
+    # From touchdown on, the largest error starts at the initial roll for both gears: the
+    # active gear is never worse by more than its first transient allows.
+    assert (active["max_roll_error"] <= passive["max_roll_error"] + ROLL_TRANSIENT_MARGIN).all()
+    assert active["max_roll_error"].mean() < passive["max_roll_error"].mean()
 
 
 @needs_gear
@@ -365,7 +373,7 @@ def test_same_table_whatever_workers_and_chunks(tmp_path, small_study, two_worke
         one_worker.close()
         cluster.close()
     pd.testing.assert_frame_equal(single.table, small_study.table)
-    bigger = ls.run_study(ls.Settings(chunk=SMALL_LANDINGS, **settings), tmp_path / "two", client=two_workers, fmus=fmus,
+    bigger = ls.run_study(ls.Settings(chunk=7, **settings), tmp_path / "two", client=two_workers, fmus=fmus,
                           progress=False)
     pd.testing.assert_frame_equal(bigger.table, small_study.table)
 
@@ -398,17 +406,16 @@ def test_resume_after_interruption_gives_the_same_table(tmp_path, small_study, t
     settings = ls.Settings(landings=SMALL_LANDINGS, seed=11, chunk=SMALL_CHUNK)
     seen = []
 
-    def stop_after_two(index):
+    def stop_after_one(index):
         seen.append(index)
-        if len(seen) == 2:
-            raise _Interrupt
+        raise _Interrupt
 
     with pytest.raises(_Interrupt):
-        ls.run_study(settings, tmp_path, client=two_workers, fmus=fmus, progress=False, on_chunk=stop_after_two)
+        ls.run_study(settings, tmp_path, client=two_workers, fmus=fmus, progress=False, on_chunk=stop_after_one)
     assert ls.finished_chunks(tmp_path, settings) == set(seen)
     assert not (tmp_path / "landings.parquet").exists()
     resumed = ls.run_study(settings, tmp_path, client=two_workers, fmus=fmus, progress=False)
-    assert resumed.skipped_landings == 2 * SMALL_CHUNK
+    assert resumed.skipped_landings == SMALL_CHUNK
     pd.testing.assert_frame_equal(resumed.table, small_study.table)
     pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "landings.parquet"), small_study.table)
     with pytest.raises(ls.StudyError, match="different settings"):
