@@ -60,9 +60,13 @@ ACTIVE_BETTER_FRACTION = 0.75
 # the belt's first push may overshoot it a little (a tenth of a degree allowed).
 ROLL_TRANSIENT_MARGIN = math.radians(0.1)
 
-# A small study: 24 runs, about 15 s of CPU (0.6 s a run on a moving deck); four chunks.
+# A small study: 24 runs of 5 s, about 15-25 s of CPU (0.6-1 s a run on a moving deck).
 SMALL_LANDINGS = 12
 SMALL_CHUNK = 3
+# The bookkeeping tests (workers, chunks, resume, killed worker) compare whole tables, not
+# physics: 8 landings of 3 s (2 s of settling and 1 s measured) keep them cheap.
+SHORT = dict(landings=8, seed=5, stop_time=3.0)
+SHORT_CHUNK = 2
 
 
 def _gear_registered() -> bool:
@@ -363,19 +367,24 @@ def test_active_gear_beats_passive_on_roll_error(small_study):
     assert active["max_roll_error"].mean() < passive["max_roll_error"].mean()
 
 
+@pytest.fixture(scope="module")
+def short_study(tmp_path_factory, two_workers, fmus):
+    settings = ls.Settings(chunk=SHORT_CHUNK, **SHORT)
+    return ls.run_study(settings, tmp_path_factory.mktemp("short"), client=two_workers, fmus=fmus, progress=False)
+
+
 @needs_gear
-def test_same_table_whatever_workers_and_chunks(tmp_path, small_study, two_workers, fmus):
-    settings = dict(landings=SMALL_LANDINGS, seed=11)
+def test_same_table_whatever_workers_and_chunks(tmp_path, short_study, two_workers, fmus):
+    assert (short_study.table["status"] == "ok").all()
     cluster, one_worker = _cluster(1)
     try:
-        single = ls.run_study(ls.Settings(chunk=5, **settings), tmp_path / "one", client=one_worker, fmus=fmus, progress=False)
+        single = ls.run_study(ls.Settings(chunk=3, **SHORT), tmp_path / "one", client=one_worker, fmus=fmus, progress=False)
     finally:
         one_worker.close()
         cluster.close()
-    pd.testing.assert_frame_equal(single.table, small_study.table)
-    bigger = ls.run_study(ls.Settings(chunk=7, **settings), tmp_path / "two", client=two_workers, fmus=fmus,
-                          progress=False)
-    pd.testing.assert_frame_equal(bigger.table, small_study.table)
+    pd.testing.assert_frame_equal(single.table, short_study.table)
+    bigger = ls.run_study(ls.Settings(chunk=5, **SHORT), tmp_path / "two", client=two_workers, fmus=fmus, progress=False)
+    pd.testing.assert_frame_equal(bigger.table, short_study.table)
 
 
 @needs_gear
@@ -402,8 +411,8 @@ class _Interrupt(Exception):
 
 
 @needs_gear
-def test_resume_after_interruption_gives_the_same_table(tmp_path, small_study, two_workers, fmus):
-    settings = ls.Settings(landings=SMALL_LANDINGS, seed=11, chunk=SMALL_CHUNK)
+def test_resume_after_interruption_gives_the_same_table(tmp_path, short_study, two_workers, fmus):
+    settings = ls.Settings(chunk=SHORT_CHUNK, **SHORT)
     seen = []
 
     def stop_after_one(index):
@@ -415,33 +424,31 @@ def test_resume_after_interruption_gives_the_same_table(tmp_path, small_study, t
     assert ls.finished_chunks(tmp_path, settings) == set(seen)
     assert not (tmp_path / "landings.parquet").exists()
     resumed = ls.run_study(settings, tmp_path, client=two_workers, fmus=fmus, progress=False)
-    assert resumed.skipped_landings == SMALL_CHUNK
-    pd.testing.assert_frame_equal(resumed.table, small_study.table)
-    pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "landings.parquet"), small_study.table)
+    assert resumed.skipped_landings == SHORT_CHUNK
+    pd.testing.assert_frame_equal(resumed.table, short_study.table)
+    pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "landings.parquet"), short_study.table)
     with pytest.raises(ls.StudyError, match="different settings"):
-        ls.run_study(ls.Settings(landings=SMALL_LANDINGS, seed=12, chunk=SMALL_CHUNK), tmp_path, client=two_workers,
-                     fmus=fmus, progress=False)
+        ls.run_study(ls.Settings(chunk=SHORT_CHUNK, **{**SHORT, "seed": 6}), tmp_path, client=two_workers, fmus=fmus,
+                     progress=False)
 
 
 @needs_gear
-def test_killed_worker_costs_only_its_chunk(tmp_path, small_study, fmus):
-    settings = ls.Settings(landings=SMALL_LANDINGS, seed=11, chunk=2)
-    cluster, client = _cluster(2)
-    try:
-        killed = []
+def test_killed_worker_costs_only_its_chunk(tmp_path, short_study, two_workers, fmus):
+    """SIGKILL to a busy worker: Dask reruns its chunk (the nanny restarts the worker, which
+    gets the FMUs again from the plugin) and the table is complete and the same."""
+    client = two_workers
+    settings = ls.Settings(chunk=SHORT_CHUNK, **SHORT)
+    killed = []
 
-        def kill_one(_index):
-            if not killed:
-                # The other worker is in the middle of a chunk: kill it, not the idle one.
-                busy = client.processing()
-                pid_of = client.run(os.getpid)
-                victims = [pid_of[w] for w, tasks in busy.items() if tasks] or list(pid_of.values())
-                os.kill(victims[0], signal.SIGKILL)
-                killed.append(victims[0])
+    def kill_one(_index):
+        if not killed:
+            busy = client.processing()
+            pid_of = client.run(os.getpid)
+            victims = [pid_of[w] for w, tasks in busy.items() if tasks] or list(pid_of.values())
+            os.kill(victims[0], signal.SIGKILL)
+            killed.append(victims[0])
 
-        result = ls.run_study(settings, tmp_path, client=client, fmus=fmus, progress=False, on_chunk=kill_one)
-    finally:
-        client.close()
-        cluster.close()
+    result = ls.run_study(settings, tmp_path, client=client, fmus=fmus, progress=False, on_chunk=kill_one)
     assert killed
-    pd.testing.assert_frame_equal(result.table, small_study.table)
+    assert killed[0] not in client.run(os.getpid).values()  # that process is gone
+    pd.testing.assert_frame_equal(result.table, short_study.table)
