@@ -45,8 +45,6 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from deck_coupling import _Slave, default_fmu_dir  # noqa: E402
-from fmpy import extract, read_model_description  # noqa: E402
-from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 # DeckMotion output -> FlexGearLanding input and the sign between them (docs/LANDING.md §2).
 DECK_TO_GEAR = (
@@ -144,27 +142,6 @@ class LandingRun:
         return out
 
 
-class _UncheckedSlave(_Slave):
-    """`deck_coupling._Slave` without fmpy's model-description validation.
-
-    FlexGearLanding.fmu 0.1.0 declares its Boolean outputs (`footR.inContact`, `footL.inContact`,
-    `landing.tippedOver`) with `variability="continuous"`, which FMI 2.0 allows only for Reals;
-    fmpy refuses to read such a description. libcosim and Ecos load it. Until the FMU declares
-    them `discrete`, the gear is read without that check (the values are unaffected)."""
-
-    def __init__(self, fmu_path: Path, instance_name: str, workdir: str) -> None:
-        self.description = read_model_description(os.fspath(fmu_path), validate=False)
-        unzipdir = extract(os.fspath(fmu_path), unzipdir=os.path.join(workdir, instance_name))
-        self.vrs = {v.name: v.valueReference for v in self.description.modelVariables}
-        self.slave = FMU2Slave(
-            guid=self.description.guid,
-            unzipDirectory=unzipdir,
-            modelIdentifier=self.description.coSimulation.modelIdentifier,
-            instanceName=instance_name,
-        )
-        self.slave.instantiate()
-
-
 def run_landing(
     landing_fmu: str | os.PathLike | None = None,
     deck_fmu: str | os.PathLike | None = None,
@@ -196,7 +173,7 @@ def run_landing(
     workdir = tempfile.mkdtemp(prefix="deck-landing-")
     try:
         deck = _Slave(deck_fmu, "deck", workdir)
-        gear = _UncheckedSlave(landing_fmu, "gear", workdir)
+        gear = _Slave(landing_fmu, "gear", workdir)
         try:
             deck_start = {"timeOffset": float(time_offset), **(deck_parameters or {})}
             return _co_simulate(
