@@ -21,12 +21,10 @@ use flexgear::landing::{
 };
 use flexgear::model::params::ParamError;
 use flexgear::model::Ramp;
-use flexgear::solver::stiff::StepMemory;
 use fmi2_export::fmu_state::{Decoder, Encoder};
 use fmi2_export::table::Place;
 use fmi2_export::variable::ModelInfo;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
-use serde::{Deserialize, Serialize};
 
 use crate::variables::{MODEL_INFO, PLACES};
 
@@ -51,20 +49,6 @@ pub struct FlexGearLandingFmu {
     sim: LandingSimulation,
     /// The outputs of the current state, or why there are none.
     observed: Result<Observed, String>,
-}
-
-/// The part of the FMU state that is not a parameter: the running
-/// simulation, with the parameters it runs on (the last consistent set,
-/// which differs from the table's while a two-parameter rule is pending).
-#[derive(Serialize, Deserialize)]
-struct DynamicState {
-    running: LandingParams,
-    time: f64,
-    state: Vec<f64>,
-    inputs: LandingInputs,
-    integrator: StepMemory,
-    engaged_at: Option<f64>,
-    metrics: LandingMetrics,
 }
 
 fn error(e: impl std::fmt::Display) -> ModelError {
@@ -275,52 +259,29 @@ impl Fmi2Model for FlexGearLandingFmu {
         self.sim.time()
     }
 
+    /// The dynamic part of the FMU state is the simulation's snapshot,
+    /// with the parameters it runs on (the last consistent set, which
+    /// differs from the table's while a two-parameter rule is pending).
     fn serialize_state(&self, e: &mut Encoder<'_>) {
-        let LandingSnapshot {
-            params: running,
-            time,
-            state,
-            inputs,
-            integrator,
-            engaged_at,
-            metrics,
-        } = self.sim.snapshot();
-        let dynamic = DynamicState {
-            running,
-            time,
-            state,
-            inputs,
-            integrator,
-            engaged_at,
-            metrics,
-        };
-        let bytes = postcard::to_allocvec(&dynamic)
+        let bytes = postcard::to_allocvec(&self.sim.snapshot())
             .expect("postcard encodes plain numbers and vectors without failing");
         e.bytes(&bytes);
     }
 
     fn deserialize_state(&mut self, d: &mut Decoder<'_>) -> Result<(), ModelError> {
-        let bytes = d.bytes()?;
-        let dynamic: DynamicState = postcard::from_bytes(bytes)
+        let snapshot: LandingSnapshot = postcard::from_bytes(d.bytes()?)
             .map_err(|e| ModelError::new(format!("serialized FMU state malformed: {e}")))?;
-        let running = LandingSimulation::new(dynamic.running, dynamic.time).map_err(error)?;
-        let expected = running.state().len();
-        if dynamic.state.len() != expected {
+        let expected = LandingSimulation::new(snapshot.params, snapshot.time)
+            .map_err(error)?
+            .state()
+            .len();
+        if snapshot.state.len() != expected {
             return Err(ModelError::new(format!(
                 "serialized FMU state malformed: {} states for a model of {expected}",
-                dynamic.state.len()
+                snapshot.state.len()
             )));
         }
-        self.sim = LandingSimulation::from_snapshot(LandingSnapshot {
-            params: dynamic.running,
-            time: dynamic.time,
-            state: dynamic.state,
-            inputs: dynamic.inputs,
-            integrator: dynamic.integrator,
-            engaged_at: dynamic.engaged_at,
-            metrics: dynamic.metrics,
-        })
-        .map_err(error)?;
+        self.sim = LandingSimulation::from_snapshot(snapshot).map_err(error)?;
         self.observe();
         Ok(())
     }

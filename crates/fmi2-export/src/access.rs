@@ -137,9 +137,7 @@ fn check_bounds<T: PartialOrd + std::fmt::Display>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::variable::{
-        Causality, CoSimulationCapabilities, DefaultExperiment, Kind, Variability, Variable,
-    };
+    use crate::variable::{Causality, Kind, Variability, Variable};
 
     const fn boolean(vr: ValueReference, name: &'static str) -> Variable {
         Variable {
@@ -155,27 +153,7 @@ mod tests {
     }
 
     fn info(variables: &'static [Variable]) -> ModelInfo {
-        ModelInfo {
-            model_name: "Empty",
-            model_identifier: "Empty",
-            description: "",
-            author: "",
-            version: "",
-            copyright: "",
-            license: "",
-            generation_tool: "",
-            units: &[],
-            enumerations: &[],
-            log_categories: &[],
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 1.0,
-                step_size: 0.1,
-                tolerance: None,
-            },
-            capabilities: CoSimulationCapabilities::STANDARD,
-            variables,
-        }
+        ModelInfo::minimal("Empty", variables)
     }
 
     #[test]

@@ -332,6 +332,36 @@ impl CoSimulationCapabilities {
     };
 }
 
+impl ModelInfo {
+    /// A model called `identifier` with only `variables`: no units,
+    /// enumerations, log categories or descriptive text, the standard
+    /// capabilities and a 1-s default experiment in 0.1-s steps. For test
+    /// models of the layer, and a start for a real one (struct update).
+    pub const fn minimal(identifier: &'static str, variables: &'static [Variable]) -> ModelInfo {
+        ModelInfo {
+            model_name: identifier,
+            model_identifier: identifier,
+            description: "",
+            author: "",
+            version: "",
+            copyright: "",
+            license: "",
+            generation_tool: "",
+            units: &[],
+            enumerations: &[],
+            log_categories: &[],
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                step_size: 0.1,
+                tolerance: None,
+            },
+            capabilities: CoSimulationCapabilities::STANDARD,
+            variables,
+        }
+    }
+}
+
 /// Everything `modelDescription.xml` says about one FMU.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ModelInfo {

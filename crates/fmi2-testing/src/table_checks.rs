@@ -122,30 +122,10 @@ pub fn check_table(info: &ModelInfo, blocks: Blocks<'_>) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2_export::variable::{CoSimulationCapabilities, DefaultExperiment, Start, Variable};
+    use fmi2_export::variable::{Start, Variable};
 
     fn info(variables: &'static [Variable]) -> ModelInfo {
-        ModelInfo {
-            model_name: "T",
-            model_identifier: "T",
-            description: "",
-            author: "",
-            version: "",
-            copyright: "",
-            license: "",
-            generation_tool: "",
-            units: &[],
-            enumerations: &[],
-            log_categories: &[],
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 1.0,
-                step_size: 0.1,
-                tolerance: None,
-            },
-            capabilities: CoSimulationCapabilities::STANDARD,
-            variables,
-        }
+        ModelInfo::minimal("T", variables)
     }
 
     #[test]
