@@ -3,7 +3,7 @@
 //! value.
 
 use flexgear::landing::params::{ChainKind, Engage, LandingReference};
-use flexgear::landing::{LandingError, LandingParams, LandingPlant};
+use flexgear::landing::{LandingError, LandingParams, LandingPlant, LandingSimulation};
 
 /// The message `LandingPlant::new` gives for the defaults changed by `edit`.
 fn refused(edit: impl FnOnce(&mut LandingParams)) -> String {
@@ -306,4 +306,33 @@ fn controller_engage_must_be_known() {
         Engage::from_code(-1).unwrap_err().to_string(),
         "controller.engage must be 0 (at start) or 1 (at touchdown), got -1"
     );
+}
+
+#[test]
+fn tunable_settings_are_validated_and_take_effect() {
+    let mut sim = LandingSimulation::new(LandingParams::default(), 0.0).unwrap();
+    let mut gains = sim.params().controller;
+    gains.kd = -1.0;
+    assert_eq!(
+        sim.set_controller(gains).unwrap_err().to_string(),
+        "controller.kd must be >= 0, got -1"
+    );
+    gains.kd = 7.0;
+    sim.set_controller(gains).unwrap();
+    assert_eq!(sim.plant().controller.gains.kd, 7.0);
+    assert_eq!(
+        sim.set_reference(0.1, -1.0).unwrap_err().to_string(),
+        "reference.frequency must be >= 0, got -1"
+    );
+    sim.set_reference(0.1, 0.3).unwrap();
+    assert_eq!(sim.plant().controller.reference.frequency, 0.3);
+    let mut solver = sim.params().solver;
+    solver.max_step = 0.0;
+    assert_eq!(
+        sim.set_solver(solver).unwrap_err().to_string(),
+        "solver.maxStep must be > 0, got 0"
+    );
+    solver.max_step = 0.002;
+    sim.set_solver(solver).unwrap();
+    assert_eq!(sim.integrator().tolerances().max_step, 0.002);
 }

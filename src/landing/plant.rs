@@ -106,7 +106,6 @@ impl Layout {
 /// What one evaluation of the right-hand side found, besides `q̈`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Evaluation {
-    pub time: f64,
     pub deck: Deck,
     /// Right, left.
     pub feet: [FootContact; 2],
@@ -330,7 +329,6 @@ impl LandingPlant {
         dynamics.assemble_mass_matrix(&self.kinematics);
         let velocity = Vector2::new(qd[X], qd[Y]);
         self.evaluation = Evaluation {
-            time: t,
             deck,
             feet,
             levelling,
