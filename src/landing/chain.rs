@@ -21,6 +21,21 @@
 //! converges to the Euler-Bernoulli beam as `N` grows. `3.5160 = 1.8751²` is
 //! the clamped-free beam's exact first eigenvalue (e.g. R. D. Blevins,
 //! *Formulas for Natural Frequency and Mode Shape*, 1979, table 8-1).
+//!
+//! Convergence of the uniform chain with the default leg held at the root
+//! (`tests/landing_statics.rs`): errors against the Euler-Bernoulli beam,
+//! falling as 1/N² (a tip load alone gives exactly `-1/(4N²)` in the sag)
+//!
+//! ```text
+//! N                      2         4        8        16       32
+//! first frequency ω₁   +6.08 %   +1.45 %  +0.36 %  +0.090 % +0.023 %
+//! static sag (g)      -11.1 %    -2.78 %  -0.69 %  -0.174 % -0.044 %
+//! ```
+//!
+//! and the PRB 3R chain matches `design::prb3r` exactly and the elastica
+//! within 2.22 % of the tip deflection for tip loads up to the yield moment.
+//! In the default landing a uniform chain of N = 20 gives a peak foot force
+//! 2.9 % above the PRB 3R chain's and the same stress ratio to 1 %.
 
 use super::params::{ChainKind, ChainParams};
 use crate::design::prb3r::SU_2009;

@@ -30,10 +30,11 @@
 //! and 1.9 on `K_P`, and the loop's slowest closed-loop mode is then the
 //! passive leg mode at 18.6 Hz (-7.1 1/s), which the loop leaves alone.
 //! The levelling stiffness against the legs' bending comes from `K_P`:
-//! `tests/landing_simulation.rs` shows these gains level the fuselage on a
-//! ±5° deck roll at 0.1 Hz (the figure is in the report) with the stress
-//! ratio below 1. `u_max = 100 N·m` is not reached there; it bounds the
-//! tip moments to 50 N·m (a quarter of the legs' yield moment).
+//! on a ±5° deck roll at 0.1 Hz these gains hold the fuselage to 11.2 % of
+//! the deck's roll (the passive gear follows it to 98.4 %), with the
+//! stress ratio at 0.27 and `|u|` below 40 N·m (`tests/landing_simulation.rs`).
+//! `u_max = 100 N·m` bounds the tip moments to 50 N·m (a quarter of the
+//! legs' yield moment).
 //! The same figures were found by an independent prototype (λ = 2 1/s,
 //! K_D = 5 N·m·s/rad, K_P = 4000 N·m/rad, u_max = 100 N·m, LANDING.md §4).
 

@@ -18,6 +18,15 @@
 //! | [`outputs`] | the outputs (§6) |
 //! | [`metrics`] | the landing metrics held over the run (§6) |
 //! | [`simulation`] | plant, state, inputs and integrator as one value (what the FMU wraps) |
+//!
+//! The default landing (LANDING.md §7: 0.5 m/s onto a still level deck,
+//! PRB 3R legs; `tests/landing_simulation.rs`): touchdown at 62 ms, the
+//! fuselage 72.8 mm clear of the deck at the lowest, stress ratio 0.33,
+//! peak foot force 436 N over the integrator's steps (431 N in 1 ms
+//! samples; both feet together 4.2 times the weight), at rest after about
+//! 0.5 s with 103.1 N on each foot and the feet spread outward by the legs'
+//! bending. The prototype of LANDING.md §8 found about 7 cm, 0.3 and
+//! 430 N.
 
 pub mod chain;
 pub mod contact;
