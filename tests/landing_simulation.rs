@@ -5,6 +5,7 @@ mod landing_support;
 
 use flexgear::landing::params::{Engage, LandingReference};
 use flexgear::landing::{LandingOutputs, LandingParams, LandingSimulation, LandingSnapshot};
+use flexgear::model::controller::{control, Desired};
 use flexgear::model::Ramp;
 use landing_support::conservative;
 use std::f64::consts::TAU;
@@ -204,6 +205,11 @@ fn snapshot_continues_bit_for_bit() {
     assert!(sim.metrics().touched_down());
 }
 
+/// The touchdown time is the end of the first accepted step with a foot in
+/// the deck; the step-size control shortens the steps at the contact's
+/// kink to microseconds (measured: 0.3 µs from the closed form) \[s\].
+const TOUCHDOWN_TOL: f64 = 1e-5;
+
 #[test]
 fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
     let mut p = LandingParams::default();
@@ -217,6 +223,14 @@ fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
     }
     let touchdown = sim.metrics().touchdown_time;
     assert_eq!(sim.engaged_at(), Some(touchdown));
+    // Free fall of the rigid, straight gear until the lower foot has
+    // closed the clearance h at the sink rate v₀: t = (√(v₀² + 2 g h) - v₀)/g.
+    let (v0, h, g) = (p.init.sink_rate, p.init.clearance, p.gravity);
+    let exact = ((v0 * v0 + 2.0 * g * h).sqrt() - v0) / g;
+    assert!(
+        (touchdown - exact).abs() < TOUCHDOWN_TOL,
+        "{touchdown} vs {exact}"
+    );
     assert!(before[..before.len() - 1]
         .iter()
         .all(|o| o.control_torque == 0.0 && o.control_error.abs() > 0.05));
@@ -225,7 +239,16 @@ fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
     sim.advance_to(touchdown + p.activation.ramp_time / 2.0)
         .unwrap();
     let o = sim.outputs().unwrap();
-    assert!(o.control_torque.abs() > 0.0);
+    let plant = sim.plant();
+    let law = control(
+        &p.controller,
+        plant.controller.gear_inertia,
+        &Desired::default(),
+        o.roll,
+        o.roll_rate,
+    );
+    assert!(law.torque.abs() > 1.0);
+    assert!((o.control_torque - 0.5 * law.torque).abs() < 1e-9 * law.torque.abs());
     p.activation.engage = Engage::AtStart;
     let at_start = LandingSimulation::new(p, 0.3).unwrap();
     assert_eq!(at_start.engaged_at(), Some(0.3));
