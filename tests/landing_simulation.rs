@@ -10,10 +10,11 @@ use flexgear::model::Ramp;
 use landing_support::conservative;
 use std::f64::consts::TAU;
 
-/// Tight solver settings for the energy check.
+/// Tight solver settings for the conservation checks (the plant relaxes
+/// the rates' tolerances by ω₁ · 1 s ≈ 120 on top of these).
 fn tight(mut p: LandingParams) -> LandingParams {
-    p.solver.relative_tolerance = 1e-8;
-    p.solver.absolute_tolerance = 1e-10;
+    p.solver.relative_tolerance = 1e-10;
+    p.solver.absolute_tolerance = 1e-12;
     p
 }
 
@@ -35,9 +36,9 @@ fn run(
 }
 
 /// Energy drift allowed through the bounces, relative to the impact's
-/// kinetic energy (~2.6 J): the integrator's relative tolerance 1e-8 summed
-/// over the steps, with a margin.
-const BOUNCE_ENERGY_DRIFT: f64 = 1e-6;
+/// kinetic energy (~2.6 J): the rates' relaxed relative tolerance (1e-8)
+/// summed over the steps, with a margin (measured: 3e-9).
+const BOUNCE_ENERGY_DRIFT: f64 = 1e-7;
 
 #[test]
 fn energy_is_conserved_through_repeated_bounces_without_dissipation() {
@@ -61,12 +62,12 @@ fn energy_is_conserved_through_repeated_bounces_without_dissipation() {
 /// Momentum drift allowed in free flight, relative to the momenta's scale
 /// (plus 1): Rosenbrock methods keep linear invariants exactly only with
 /// the exact Jacobian; with the finite-difference one the momenta drift
-/// far below the solver tolerance (rtol 1e-6; measured 1e-9 in 0.5 s).
-const MOMENTUM_DRIFT: f64 = 1e-7;
+/// below the rates' relaxed tolerance (1e-8; measured: 3e-12).
+const MOMENTUM_DRIFT: f64 = 1e-9;
 
 #[test]
 fn momentum_and_angular_momentum_are_conserved_in_free_flight() {
-    let mut p = conservative();
+    let mut p = tight(conservative());
     p.gravity = 0.0;
     p.init.clearance = 10.0;
     p.init.lateral_velocity = 0.7;

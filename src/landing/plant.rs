@@ -361,6 +361,16 @@ impl LandingPlant {
     }
 }
 
+/// `ω₁ · 1 s`: the tolerance factor of the rates. A rate error at the
+/// (relaxed) tolerance moves the positions by at most their own tolerance
+/// in motions at or above the leg's first frequency `ω₁` (123 rad/s by
+/// default); the faster, lightly damped tip-joint vibrations, whose rates
+/// exceed the tolerance while their positions are far below it, then no
+/// longer set the step (the advice of `solver::stiff`'s documentation).
+fn velocity_factor(chain: &Chain) -> f64 {
+    chain.first_frequency
+}
+
 impl StiffSystem for LandingPlant {
     type Error = LandingError;
 
@@ -385,9 +395,12 @@ impl StiffSystem for LandingPlant {
     /// The bristle states get `solver.absoluteTolerance` scaled to their
     /// size: `|z| ≤ μ_s/σ₀` (7e-5 m by default), against positions of the
     /// order of the leg length `l`, so their factor is `μ_s/(σ₀ l)` (at
-    /// most 1); everything else keeps the tolerance as stated.
+    /// most 1). The rates `q̇` get `velocity_factor`: the tolerances are
+    /// stated for positions (m, rad), and a rate error `ε` in a motion of
+    /// frequency `ω` moves the positions by about `ε/ω`.
     fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
         factors.fill(1.0);
+        factors[self.layout.qd()].fill(velocity_factor(&self.chain));
         let f = &self.params.friction;
         let scale = (f.static_coefficient / (f.sigma0 * self.section.length)).min(1.0);
         if f.is_on() {
@@ -395,6 +408,13 @@ impl StiffSystem for LandingPlant {
                 factors[self.layout.bristle(leg)] = scale;
             }
         }
+    }
+
+    /// The rates' relative tolerance is relaxed by the same
+    /// `velocity_factor` as their absolute one.
+    fn relative_tolerance_factors(&self, factors: &mut [f64]) {
+        factors.fill(1.0);
+        factors[self.layout.qd()].fill(velocity_factor(&self.chain));
     }
 
     /// The discrete states after each accepted step: [`LandingPlant::accept`].
