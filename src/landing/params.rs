@@ -281,10 +281,10 @@ impl Default for LandingParams {
             },
             gravity: 9.81,
             hold_fuselage: false,
-            // Positions to 1 µm, rates to 1 µm/s (the bristles scaled to
-            // their size, `LandingPlant::absolute_tolerance_factors`): the
-            // default landing's figures agree with 1e-8 to four digits at
-            // a third of the work.
+            // Positions to 1 µm (the rates relaxed by ω₁·1 s and the
+            // bristles scaled to their size, `LandingPlant`'s tolerance
+            // factors): the default landing's figures agree with a run at
+            // atol 1e-8 to four digits.
             solver: SolverParams {
                 relative_tolerance: 1e-6,
                 absolute_tolerance: 1e-6,
