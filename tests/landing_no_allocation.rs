@@ -1,6 +1,9 @@
 //! The landing plant's right-hand side and outputs allocate nothing: a
 //! counting global allocator around many evaluations (N = 20 joints per
 //! leg, the size the scratch space is planned for, and the PRB 3R chain).
+//!
+//! The allocator counts per thread, so the test harness's own threads
+//! cannot disturb the count.
 
 use flexgear::landing::params::ChainKind;
 use flexgear::landing::{LandingParams, LandingPlant};
@@ -22,6 +25,9 @@ fn rhs_and_outputs_allocate_nothing() {
         let mut y = plant.initial_state(0.0);
         y[1] -= 1e-3; // a foot in the deck: contact and friction run too
         let mut dy = vec![0.0; y.len()];
+        let probe = allocations();
+        drop(std::hint::black_box(vec![0u8; 16]));
+        assert!(allocations() > probe, "the counter counts");
         let before = allocations();
         let mut checksum = 0.0;
         for k in 0..1000 {

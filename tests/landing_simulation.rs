@@ -5,14 +5,16 @@ mod landing_support;
 
 use flexgear::landing::params::{Engage, LandingReference};
 use flexgear::landing::{LandingOutputs, LandingParams, LandingSimulation, LandingSnapshot};
+use flexgear::model::controller::{control, Desired};
 use flexgear::model::Ramp;
 use landing_support::conservative;
 use std::f64::consts::TAU;
 
-/// Tight solver settings for the energy check.
+/// Tight solver settings for the conservation checks (the plant relaxes
+/// the rates' tolerances by ω₁ · 1 s ≈ 120 on top of these).
 fn tight(mut p: LandingParams) -> LandingParams {
-    p.solver.relative_tolerance = 1e-8;
-    p.solver.absolute_tolerance = 1e-10;
+    p.solver.relative_tolerance = 1e-10;
+    p.solver.absolute_tolerance = 1e-12;
     p
 }
 
@@ -34,9 +36,9 @@ fn run(
 }
 
 /// Energy drift allowed through the bounces, relative to the impact's
-/// kinetic energy (~2.6 J): the integrator's relative tolerance 1e-8 summed
-/// over the steps, with a margin.
-const BOUNCE_ENERGY_DRIFT: f64 = 1e-6;
+/// kinetic energy (~2.6 J): the rates' relaxed relative tolerance (1e-8)
+/// summed over the steps, with a margin (measured: 3e-9).
+const BOUNCE_ENERGY_DRIFT: f64 = 1e-7;
 
 #[test]
 fn energy_is_conserved_through_repeated_bounces_without_dissipation() {
@@ -60,12 +62,12 @@ fn energy_is_conserved_through_repeated_bounces_without_dissipation() {
 /// Momentum drift allowed in free flight, relative to the momenta's scale
 /// (plus 1): Rosenbrock methods keep linear invariants exactly only with
 /// the exact Jacobian; with the finite-difference one the momenta drift
-/// far below the solver tolerance (rtol 1e-6; measured 1e-9 in 0.5 s).
-const MOMENTUM_DRIFT: f64 = 1e-7;
+/// below the rates' relaxed tolerance (1e-8; measured: 3e-12).
+const MOMENTUM_DRIFT: f64 = 1e-9;
 
 #[test]
 fn momentum_and_angular_momentum_are_conserved_in_free_flight() {
-    let mut p = conservative();
+    let mut p = tight(conservative());
     p.gravity = 0.0;
     p.init.clearance = 10.0;
     p.init.lateral_velocity = 0.7;
@@ -204,6 +206,11 @@ fn snapshot_continues_bit_for_bit() {
     assert!(sim.metrics().touched_down());
 }
 
+/// The touchdown time is the end of the first accepted step with a foot in
+/// the deck; the step-size control shortens the steps at the contact's
+/// kink to microseconds (measured: 0.3 µs from the closed form) \[s\].
+const TOUCHDOWN_TOL: f64 = 1e-5;
+
 #[test]
 fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
     let mut p = LandingParams::default();
@@ -217,6 +224,14 @@ fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
     }
     let touchdown = sim.metrics().touchdown_time;
     assert_eq!(sim.engaged_at(), Some(touchdown));
+    // Free fall of the rigid, straight gear until the lower foot has
+    // closed the clearance h at the sink rate v₀: t = (√(v₀² + 2 g h) - v₀)/g.
+    let (v0, h, g) = (p.init.sink_rate, p.init.clearance, p.gravity);
+    let exact = ((v0 * v0 + 2.0 * g * h).sqrt() - v0) / g;
+    assert!(
+        (touchdown - exact).abs() < TOUCHDOWN_TOL,
+        "{touchdown} vs {exact}"
+    );
     assert!(before[..before.len() - 1]
         .iter()
         .all(|o| o.control_torque == 0.0 && o.control_error.abs() > 0.05));
@@ -225,7 +240,16 @@ fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
     sim.advance_to(touchdown + p.activation.ramp_time / 2.0)
         .unwrap();
     let o = sim.outputs().unwrap();
-    assert!(o.control_torque.abs() > 0.0);
+    let plant = sim.plant();
+    let law = control(
+        &p.controller,
+        plant.controller.gear_inertia,
+        &Desired::default(),
+        o.roll,
+        o.roll_rate,
+    );
+    assert!(law.torque.abs() > 1.0);
+    assert!((o.control_torque - 0.5 * law.torque).abs() < 1e-9 * law.torque.abs());
     p.activation.engage = Engage::AtStart;
     let at_start = LandingSimulation::new(p, 0.3).unwrap();
     assert_eq!(at_start.engaged_at(), Some(0.3));

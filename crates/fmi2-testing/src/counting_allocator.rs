@@ -19,7 +19,8 @@ thread_local! {
 }
 
 fn count() {
-    ALLOCATIONS.with(|n| n.set(n.get() + 1));
+    // `try_with`: a thread being torn down has no counter any more.
+    let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
 }
 
 // SAFETY: every call is forwarded unchanged to the system allocator.
