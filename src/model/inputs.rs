@@ -36,6 +36,16 @@ impl Ramp {
     pub fn set_slope(&mut self, slope: f64) {
         self.slope = slope;
     }
+
+    /// From time `t` on, the line through the value at `t` with `slope`
+    /// (an input's derivative given at a communication point).
+    pub fn continue_with_slope(&mut self, t: f64, slope: f64) {
+        *self = Ramp {
+            value: self.at(t),
+            slope,
+            origin: t,
+        };
+    }
 }
 
 /// The inputs of docs/MODEL.md §6 and docs/FMU.md §4.

@@ -84,25 +84,18 @@ impl FlexGearFmu {
         Ok(o)
     }
 
-    /// The input `field` at the current time.
-    pub fn input(&self, field: fn(&Inputs) -> &Ramp) -> f64 {
-        field(self.sim.inputs()).at(self.sim.time())
+    /// The inputs the rows read and write.
+    pub fn inputs(&self) -> &Inputs {
+        self.sim.inputs()
     }
 
-    /// A new value of the input `field` (held constant until a slope is set).
-    pub fn set_input(&mut self, field: fn(&mut Inputs) -> &mut Ramp, value: f64) {
-        let time = self.sim.time();
-        field(self.sim.inputs_mut()).set(value, time);
-        self.outputs.set(None);
+    /// The inputs, for a change.
+    pub fn inputs_mut(&mut self) -> &mut Inputs {
+        self.sim.inputs_mut()
     }
 
-    /// The first-order slope of the input `field` from now on.
-    pub fn set_input_slope(&mut self, field: fn(&mut Inputs) -> &mut Ramp, slope: f64) {
-        let time = self.sim.time();
-        let ramp = field(self.sim.inputs_mut());
-        let current = ramp.at(time);
-        ramp.set(current, time);
-        ramp.set_slope(slope);
+    /// After an input changed: the cached outputs are stale.
+    pub fn inputs_changed(&mut self) {
         self.outputs.set(None);
     }
 

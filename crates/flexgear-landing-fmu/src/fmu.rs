@@ -20,7 +20,6 @@ use flexgear::landing::{
     LandingSnapshot,
 };
 use flexgear::model::params::ParamError;
-use flexgear::model::Ramp;
 use fmi2_export::fmu_state::{Decoder, Encoder};
 use fmi2_export::table::Place;
 use fmi2_export::variable::ModelInfo;
@@ -129,25 +128,18 @@ impl FlexGearLandingFmu {
         self.observed.as_ref().map_err(ModelError::new)
     }
 
-    /// The input `field` at the current time.
-    pub fn input(&self, field: fn(&LandingInputs) -> &Ramp) -> f64 {
-        field(self.sim.inputs()).at(self.sim.time())
+    /// The inputs the rows read and write.
+    pub fn inputs(&self) -> &LandingInputs {
+        self.sim.inputs()
     }
 
-    /// A new value of the input `field` (held constant until a slope is set).
-    pub fn set_input(&mut self, field: fn(&mut LandingInputs) -> &mut Ramp, value: f64) {
-        let time = self.sim.time();
-        field(self.sim.inputs_mut()).set(value, time);
-        self.observe();
+    /// The inputs, for a change.
+    pub fn inputs_mut(&mut self) -> &mut LandingInputs {
+        self.sim.inputs_mut()
     }
 
-    /// The first-order slope of the input `field` from now on.
-    pub fn set_input_slope(&mut self, field: fn(&mut LandingInputs) -> &mut Ramp, slope: f64) {
-        let time = self.sim.time();
-        let ramp = field(self.sim.inputs_mut());
-        let current = ramp.at(time);
-        ramp.set(current, time);
-        ramp.set_slope(slope);
+    /// After an input changed: the outputs are computed anew.
+    pub fn inputs_changed(&mut self) {
         self.observe();
     }
 

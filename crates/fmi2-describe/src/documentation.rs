@@ -75,7 +75,7 @@ pub fn write_documentation(
     write_table(
         &mut out,
         &["Unit", "In SI base units", "Display units"],
-        &info.units.iter().map(unit_row).collect::<Vec<_>>(),
+        &info.used_units().map(unit_row).collect::<Vec<_>>(),
     )?;
     if !info.enumerations.is_empty() {
         out.text_element("h2", &none(), "Enumeration types")?;

@@ -372,7 +372,7 @@ pub fn write_model_description(info: &ModelInfo, guid: &str) -> Result<String, D
     out.declaration()?;
     out.open("fmiModelDescription", &root_attributes(info, guid))?;
     out.empty("CoSimulation", &co_simulation_attributes(info))?;
-    write_unit_definitions(&mut out, info.units)?;
+    write_unit_definitions(&mut out, &info.used_units().collect::<Vec<_>>())?;
     write_type_definitions(&mut out, info)?;
     write_log_categories(&mut out, info)?;
     out.empty(
@@ -495,7 +495,7 @@ fn co_simulation_attributes(info: &ModelInfo) -> Attributes {
 /// offset only where not 1 and 0) and `<DisplayUnit>`s (FMI 2.0 §2.2.2).
 fn write_unit_definitions(
     out: &mut XmlOut,
-    units: &[UnitDefinition],
+    units: &[&UnitDefinition],
 ) -> Result<(), DescriptionError> {
     if units.is_empty() {
         return Ok(());

@@ -47,7 +47,7 @@ pub fn canonical_rendering(info: &ModelInfo) -> String {
         "fmi 2.0 cs {:?} {:?} {:?}",
         info.model_name, info.model_identifier, info.version
     );
-    for unit in info.units {
+    for unit in info.used_units() {
         let b = &unit.base;
         let _ = writeln!(
             s,

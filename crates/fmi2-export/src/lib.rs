@@ -19,6 +19,7 @@
 //! | [`logger`] | the importer's logger, gated by category |
 //! | [`guid`] | the GUID: a hash of the interface |
 //! | [`types`] | the C types of the FMI 2.0 headers |
+//! | [`units`] | a shared catalogue of SI units and display units |
 //! | [`variable`] | the metadata types of the one variable table |
 //! | [`table`] | [`variable_table!`]: each variable written once, with where it lives |
 //!
@@ -38,6 +39,7 @@ pub mod model;
 pub mod state;
 pub mod table;
 pub mod types;
+pub mod units;
 pub mod variable;
 
 pub use model::{Fmi2Model, ModelError, StepFailure};

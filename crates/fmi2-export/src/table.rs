@@ -32,10 +32,12 @@
 //! inherently (the table is the contract): `parameters(&self) -> &P`,
 //! `change_parameters(&mut self, impl FnOnce(&mut P)) -> Result<(), ModelError>`
 //! (checks the changed set and applies it), `outputs(&self) ->
-//! Result<O, ModelError>` (or a reference), and for inputs `input(&self,
-//! fn(&I) -> &S) -> f64`, `set_input(&mut self, fn(&mut I) -> &mut S, f64)`,
-//! `set_input_slope(&mut self, fn(&mut I) -> &mut S, f64)`, where `S` is the
-//! model's input signal type.
+//! Result<O, ModelError>` (or a reference), and for inputs `inputs(&self) ->
+//! &I`, `inputs_mut(&mut self) -> &mut I` and `inputs_changed(&mut self)`
+//! (called after a change, e.g. to drop cached outputs), where each input
+//! field is a signal with `at(t) -> f64`, `set(value, t)` and
+//! `continue_with_slope(t, slope)` (a first-order ramp), and the time is
+//! [`Fmi2Model::time`](crate::Fmi2Model::time).
 
 use crate::model::ModelError;
 
@@ -181,9 +183,17 @@ macro_rules! __table_place {
     };
     ($model:ty, input($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
         $crate::table::Place::Input {
-            get: |m: &$model| m.input(|i| &i.$($path)+),
-            set: |m: &mut $model, v: f64| m.set_input(|i| &mut i.$($path)+, v),
-            set_slope: |m: &mut $model, v: f64| m.set_input_slope(|i| &mut i.$($path)+, v),
+            get: |m: &$model| m.inputs().$($path)+.at($crate::Fmi2Model::time(m)),
+            set: |m: &mut $model, v: f64| {
+                let t = $crate::Fmi2Model::time(m);
+                m.inputs_mut().$($path)+.set(v, t);
+                m.inputs_changed();
+            },
+            set_slope: |m: &mut $model, v: f64| {
+                let t = $crate::Fmi2Model::time(m);
+                m.inputs_mut().$($path)+.continue_with_slope(t, v);
+                m.inputs_changed();
+            },
         }
     };
     ($model:ty, output($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {

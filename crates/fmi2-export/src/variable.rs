@@ -333,6 +333,17 @@ impl CoSimulationCapabilities {
 }
 
 impl ModelInfo {
+    /// The units of [`ModelInfo::units`] that some Real variable uses, in
+    /// their order: what `UnitDefinitions` lists (so several FMUs can share
+    /// one catalogue such as [`crate::units::SI`]).
+    pub fn used_units(&self) -> impl Iterator<Item = &'static UnitDefinition> + '_ {
+        self.units.iter().filter(|unit| {
+            self.variables
+                .iter()
+                .any(|v| matches!(v.kind, Kind::Real { unit: Some(u), .. } if u == unit.name))
+        })
+    }
+
     /// A model called `identifier` with only `variables`: no units,
     /// enumerations, log categories or descriptive text, the standard
     /// capabilities and a 1-s default experiment in 0.1-s steps. For test

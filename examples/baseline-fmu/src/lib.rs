@@ -102,6 +102,23 @@ impl Signal {
     fn at(&self, t: f64) -> f64 {
         self.value + self.slope * (t - self.origin)
     }
+
+    /// A new value without a derivative is held constant.
+    fn set(&mut self, value: f64, t: f64) {
+        *self = Signal {
+            value,
+            slope: 0.0,
+            origin: t,
+        };
+    }
+
+    fn continue_with_slope(&mut self, t: f64, slope: f64) {
+        *self = Signal {
+            value: self.at(t),
+            slope,
+            origin: t,
+        };
+    }
 }
 
 /// The inputs of [`Baseline`].
@@ -156,29 +173,16 @@ impl Baseline {
         })
     }
 
-    pub fn input(&self, field: fn(&Inputs) -> &Signal) -> f64 {
-        field(&self.inputs).at(self.time)
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
     }
 
-    /// A new input value without a derivative is held constant.
-    pub fn set_input(&mut self, field: fn(&mut Inputs) -> &mut Signal, value: f64) {
-        let origin = self.time;
-        *field(&mut self.inputs) = Signal {
-            value,
-            slope: 0.0,
-            origin,
-        };
+    pub fn inputs_mut(&mut self) -> &mut Inputs {
+        &mut self.inputs
     }
 
-    pub fn set_input_slope(&mut self, field: fn(&mut Inputs) -> &mut Signal, slope: f64) {
-        let t = self.time;
-        let signal = field(&mut self.inputs);
-        *signal = Signal {
-            value: signal.at(t),
-            slope,
-            origin: t,
-        };
-    }
+    /// Nothing is cached.
+    pub fn inputs_changed(&mut self) {}
 }
 
 impl Fmi2Model for Baseline {
