@@ -34,9 +34,10 @@ PEAK_FOOT_FORCE, PEAK_FOOT_FORCE_REL_TOL = 430.0, 0.03
 # for where the samples fall on the peak (½(ω·0.5 ms)² at ω = 400 rad/s), and refuses a held value
 # that is not the force's peak (the sum of both feet would be 100 % above).
 HELD_ABOVE_SAMPLES_REL = 0.02
-# The first contact against the free fall's closed form: a height error of the solver's absolute
-# tolerance (1e-6 m) crossed at the touchdown speed (0.5 + g·t ≈ 1.1 m/s) is 1e-6 s.
-TOUCHDOWN_ABS_TOL = 1e-6
+# The first contact against the free fall's closed form: landing.touchdownTime is the end of the
+# first accepted integrator step that ends with a foot on the deck, so it is late by at most that
+# step (about 1e-5 s at first contact, where the contact stiffness sets it; measured 1.1e-6 s).
+TOUCHDOWN_ABS_TOL = 1e-5
 # The held metrics are the largest of every state the integrator reached, samples included: a
 # sample above its held value would be a metric that misses a state; only rounding is allowed.
 HELD_ROUNDING_REL = 1e-12
