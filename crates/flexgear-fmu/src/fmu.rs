@@ -8,12 +8,10 @@ use flexgear::model::{Coordinates, Inputs, Params, Ramp};
 use flexgear::simulation::{Simulation, Snapshot, State};
 use flexgear::solver::{Integrator, Stats};
 use fmi2_export::fmu_state::{Decoder, Encoder};
-use fmi2_export::table::Place;
-use fmi2_export::variable::ModelInfo;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 use std::cell::Cell;
 
-use crate::variables::{MODEL_INFO, PLACES};
+use crate::variables::MODEL_INFO;
 
 /// One FlexGear instance.
 #[derive(Clone, Debug)]
@@ -143,14 +141,6 @@ impl FlexGearFmu {
 }
 
 impl Fmi2Model for FlexGearFmu {
-    fn info() -> &'static ModelInfo {
-        &MODEL_INFO
-    }
-
-    fn places() -> &'static [Place<Self>] {
-        PLACES
-    }
-
     fn new() -> Self {
         let sim = Simulation::new(Params::default(), MODEL_INFO.default_experiment.start_time)
             .expect("the defaults are valid (tested)");

@@ -22,6 +22,7 @@ const MM: Option<&str> = Some("mm");
 
 fmi2_export::variable_table! {
     model = FlexGearFmu;
+    info = MODEL_INFO;
     FUSELAGE_MASS = 1: real_parameter("fuselage.mass", "Fuselage mass (informative: the hub model's centre is fixed)", Fixed, Kind::real("kg", None).with_min(0.0), 20.0, fuselage.mass);
     FUSELAGE_RADIUS = 2: real_parameter("fuselage.radius", "Fuselage radius: distance from the roll centre to the leg roots", Fixed, Kind::real("m", MM).with_min(0.0), 0.15, fuselage.radius);
     FUSELAGE_INERTIA = 3: real_parameter("fuselage.inertia", "Fuselage moment of inertia about its centre", Fixed, Kind::real("kg.m2", None).with_min(0.0), 0.225, fuselage.inertia);

@@ -21,11 +21,9 @@ use flexgear::landing::{
 };
 use flexgear::model::params::ParamError;
 use fmi2_export::fmu_state::{Decoder, Encoder};
-use fmi2_export::table::Place;
-use fmi2_export::variable::ModelInfo;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 
-use crate::variables::{MODEL_INFO, PLACES};
+use crate::variables::MODEL_INFO;
 
 /// What the output rows read: the outputs of the current state and the
 /// landing metrics held so far.
@@ -179,14 +177,6 @@ impl FlexGearLandingFmu {
 }
 
 impl Fmi2Model for FlexGearLandingFmu {
-    fn info() -> &'static ModelInfo {
-        &MODEL_INFO
-    }
-
-    fn places() -> &'static [Place<Self>] {
-        PLACES
-    }
-
     fn new() -> Self {
         let params = LandingParams::default();
         let sim = LandingSimulation::new(params, MODEL_INFO.default_experiment.start_time)

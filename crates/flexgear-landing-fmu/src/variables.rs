@@ -26,6 +26,7 @@ const MPA: Option<&str> = Some("MPa");
 
 fmi2_export::variable_table! {
     model = FlexGearLandingFmu;
+    info = MODEL_INFO;
     FUSELAGE_MASS = 1: real_parameter("fuselage.mass", "Fuselage mass m_f (legs and feet come on top)", Fixed, Kind::real("kg", None).with_min(0.0), 20.0, fuselage.mass);
     FUSELAGE_RADIUS = 2: real_parameter("fuselage.radius", "Fuselage radius r: distance from the centre C to the leg roots", Fixed, Kind::real("m", MM).with_min(0.0), 0.15, fuselage.radius);
     FUSELAGE_INERTIA = 3: real_parameter("fuselage.inertia", "Fuselage moment of inertia J_f about its centre", Fixed, Kind::real("kg.m2", None).with_min(0.0), 0.225, fuselage.inertia);

@@ -43,3 +43,4 @@ pub mod units;
 pub mod variable;
 
 pub use model::{Fmi2Model, ModelError, StepFailure};
+pub use table::Table;

@@ -11,29 +11,18 @@
 use std::fmt;
 
 use super::fmu_state::{Decoder, Encoder};
-use super::table::Place;
-use super::variable::{Causality, ModelInfo, ValueReference};
+use super::table::{Place, Table};
+use super::variable::{Causality, ValueReference};
 
 /// An FMU model behind the generic FMI 2.0 Co-Simulation layer.
 ///
 /// `Clone` is the FMU state (`fmi2GetFMUstate` clones the model); `Send`
-/// because importers move instances between threads. A model written with
-/// [`variable_table!`](crate::variable_table) implements [`Fmi2Model::info`],
-/// [`Fmi2Model::places`], [`Fmi2Model::new`], [`Fmi2Model::do_step`],
-/// [`Fmi2Model::time`] and its state codec; the rest has defaults that
-/// dispatch through the table or do nothing.
-pub trait Fmi2Model: Clone + Send + 'static {
-    /// The one variable table, sorted by value reference.
-    fn info() -> &'static ModelInfo;
-
-    /// Where each variable of [`ModelInfo::variables`] lives, in the same
-    /// order (the `PLACES` of [`variable_table!`](crate::variable_table)).
-    /// Empty for a model that overrides every getter and setter and its
-    /// FMU-state codec.
-    fn places() -> &'static [Place<Self>] {
-        &[]
-    }
-
+/// because importers move instances between threads. Its [`Table`] comes
+/// from [`variable_table!`](crate::variable_table); a model implements
+/// [`Fmi2Model::new`], [`Fmi2Model::setup_experiment`],
+/// [`Fmi2Model::do_step`], [`Fmi2Model::time`] and its state codec, and the
+/// rest has defaults that dispatch through the table or do nothing.
+pub trait Fmi2Model: Table + Clone + Send {
     /// A fresh instance holding every start value (`fmi2Instantiate`,
     /// `fmi2Reset`).
     fn new() -> Self;

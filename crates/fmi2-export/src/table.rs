@@ -7,6 +7,8 @@
 //! - `VARIABLES`, the [`Variable`](crate::variable::Variable)s of the
 //!   model's [`ModelInfo`](crate::variable::ModelInfo) (and so of
 //!   `modelDescription.xml`, its `min`/`max` and the GUID);
+//! - the model's [`Table`] implementation (with `info = NAME;`, the
+//!   model's `ModelInfo` static, whose `variables` are `VARIABLES`);
 //! - `PLACES`, one [`Place`] per variable: how `fmi2Get/Set*` read and write
 //!   it. The layer's default [`Fmi2Model`](crate::Fmi2Model) methods dispatch
 //!   through them, and the FMU state stores every parameter in table order
@@ -40,6 +42,21 @@
 //! [`Fmi2Model::time`](crate::Fmi2Model::time).
 
 use crate::model::ModelError;
+use crate::variable::ModelInfo;
+
+/// What a model's variable table gives the layer: the description and
+/// where each variable lives. [`variable_table!`] implements it.
+pub trait Table: Sized + 'static {
+    /// The one variable table, sorted by value reference.
+    fn info() -> &'static ModelInfo;
+
+    /// Where each variable of [`ModelInfo::variables`] lives, in the same
+    /// order. Empty for a model that overrides every getter and setter and
+    /// its FMU-state codec.
+    fn places() -> &'static [Place<Self>] {
+        &[]
+    }
+}
 
 /// A setter of a variable of type `T` of model `M`.
 pub type Setter<M, T> = fn(&mut M, T) -> Result<(), ModelError>;
@@ -87,6 +104,7 @@ pub fn converted<T, E: std::fmt::Display>(
 macro_rules! variable_table {
     (
         model = $model:ty;
+        info = $info:ident;
         $( $(#[$doc:meta])* $konst:ident = $vr:literal : $role:ident ( $($args:tt)* ); )*
     ) => {
         /// Value references. Never renumber: other people's system
@@ -105,6 +123,16 @@ macro_rules! variable_table {
         pub static PLACES: &[$crate::table::Place<$model>] = &[
             $( $crate::__table_place!($model, $role ( $($args)* )) ),*
         ];
+
+        impl $crate::table::Table for $model {
+            fn info() -> &'static $crate::variable::ModelInfo {
+                &$info
+            }
+
+            fn places() -> &'static [$crate::table::Place<$model>] {
+                PLACES
+            }
+        }
     };
 }
 

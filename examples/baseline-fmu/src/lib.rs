@@ -21,12 +21,12 @@
 
 use fmi2_export::fmu_state::{Decoder, Encoder};
 use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
-use fmi2_export::table::Place;
 use fmi2_export::variable::*;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 
 fmi2_export::variable_table! {
     model = Baseline;
+    info = INFO;
     /// `x`, the state (output).
     X = 1: output("x", "State x, decaying at rate k towards u/k", Kind::real("1", None), x);
     /// `der(x)` (output).
@@ -186,14 +186,6 @@ impl Baseline {
 }
 
 impl Fmi2Model for Baseline {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn places() -> &'static [Place<Self>] {
-        PLACES
-    }
-
     fn new() -> Self {
         let t0 = INFO.default_experiment.start_time;
         Baseline {

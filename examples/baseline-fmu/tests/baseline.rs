@@ -2,11 +2,11 @@
 //! closed-form solutions, input extrapolation, FMU state, reset, threads and
 //! instantiate/free cycles.
 
+use fmi2_export::Table;
 use std::ffi::{CStr, CString};
 
 use fmi2_export::guid::guid;
 use fmi2_export::types::*;
-use fmi2_export::Fmi2Model;
 use fmi2_testing::log_capture::LogCapture;
 use Baseline::{vr, Baseline as Model};
 

@@ -2,11 +2,11 @@
 //! `fmi2DoStep` and `fmi2GetReal` make no heap allocation (docs/FMU.md §3).
 //! A counting global allocator counts the allocations of the calling thread.
 
+use fmi2_export::Table;
 use std::ffi::CString;
 
 use fmi2_export::guid::guid;
 use fmi2_export::types::*;
-use fmi2_export::Fmi2Model;
 use fmi2_testing::log_capture::LogCapture;
 use Baseline::{vr, Baseline as Model};
 

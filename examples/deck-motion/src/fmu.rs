@@ -8,15 +8,14 @@
 //! `fmi2ExitInitializationMode` with a message naming the parameter.
 
 use fmi2_export::fmu_state::{Decoder, Encoder};
-use fmi2_export::table::Place;
-use fmi2_export::variable::{ModelInfo, ValueReference};
+use fmi2_export::variable::ValueReference;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 
 use crate::config::{DeckConfig, SeaKind};
 use crate::motion::{DeckMotion, Kinematics, SpotMotion};
 use crate::spectrum::SpectrumKind;
 use crate::spreading::Spreading;
-use crate::variables::{spectrum_item, spreading_item, vr, MODEL_INFO, PLACES};
+use crate::variables::{spectrum_item, spreading_item, vr, MODEL_INFO};
 
 /// One DeckMotion instance.
 #[derive(Clone, Debug)]
@@ -180,14 +179,6 @@ impl DeckMotionFmu {
 }
 
 impl Fmi2Model for DeckMotionFmu {
-    fn info() -> &'static ModelInfo {
-        &MODEL_INFO
-    }
-
-    fn places() -> &'static [Place<Self>] {
-        PLACES
-    }
-
     fn new() -> Self {
         Self::with_config(
             DeckConfig::default(),

@@ -30,6 +30,7 @@ const DEG_PER_S2: Option<&str> = Some("deg/s2");
 
 fmi2_export::variable_table! {
     model = DeckMotionFmu;
+    info = MODEL_INFO;
     ROLL = 1: output("roll", "Ship roll at the landing spot, > 0 starboard down (body axes x forward, y starboard, z down); FlexGear.deck.roll = -roll", Kind::real("rad", DEG), roll.value);
     ROLL_RATE = 2: output("rollRate", "Time derivative of roll (exact), > 0 rolling to starboard", Kind::real("rad/s", DEG_PER_S), roll.rate);
     ROLL_ACCELERATION = 3: output("rollAcceleration", "Second time derivative of roll (exact)", Kind::real("rad/s2", DEG_PER_S2), roll.acceleration);

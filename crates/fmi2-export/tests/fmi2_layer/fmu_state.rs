@@ -122,7 +122,7 @@ fn bytes_of_another_fmu_are_refused() {
     let (s, _) = advanced_session();
     let (_, saved) = s.get_state();
     let mut bytes = s.serialize(saved);
-    let guid = fmi2_export::guid::guid(<Probe as fmi2_export::Fmi2Model>::info());
+    let guid = fmi2_export::guid::guid(<Probe as fmi2_export::Table>::info());
     let at = bytes
         .windows(guid.len())
         .position(|w| w == guid.as_bytes())

@@ -4,7 +4,7 @@ use fmi2_export::entry as e;
 use fmi2_export::guid::guid;
 use fmi2_export::types::*;
 use fmi2_export::variable::{ModelInfo, Start, Variable};
-use fmi2_export::Fmi2Model;
+use fmi2_export::Table;
 
 use super::probe::*;
 

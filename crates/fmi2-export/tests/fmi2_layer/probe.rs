@@ -147,10 +147,13 @@ fn unknown(vr: u32) -> ModelError {
     ModelError::new(format!("Probe: vr {vr} not handled"))
 }
 
-impl Fmi2Model for Probe {
+impl fmi2_export::Table for Probe {
     fn info() -> &'static ModelInfo {
         &INFO
     }
+}
+
+impl Fmi2Model for Probe {
     fn new() -> Self {
         Probe {
             time: 0.0,

@@ -4,7 +4,6 @@
 
 use fmi2_export::entry as e;
 use fmi2_export::types::*;
-use fmi2_export::Fmi2Model;
 
 use super::probe::*;
 
@@ -402,7 +401,9 @@ fn instantiate_refuses_wrong_arguments_with_a_reason() {
     let log = fmi2_testing::log_capture::LogCapture::new();
     let callbacks = log.callbacks();
     let name = cstring("probe");
-    let good = cstring(&fmi2_export::guid::guid(<Probe as Fmi2Model>::info()));
+    let good = cstring(&fmi2_export::guid::guid(
+        <Probe as fmi2_export::Table>::info(),
+    ));
     let wrong = cstring("{00000000-0000-0000-0000-000000000000}");
     let (empty, blank) = (cstring(""), cstring(" \t "));
     let cases: [(*const std::ffi::c_char, i32, *const std::ffi::c_char, &str); 6] = [
