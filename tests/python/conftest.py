@@ -25,6 +25,13 @@ def _required_fmu(model_name: str) -> Path:
         pytest.fail(str(e), pytrace=False)
 
 
+def _extracted(fmu_path: Path, validate: bool = True):
+    """The fixture body of every FMU: extracted once for the session, removed after it."""
+    unzipdir = fresh_extraction(fmu_path)
+    yield Fmu(fmu_path, unzipdir, validate=validate)
+    shutil.rmtree(unzipdir, ignore_errors=True)
+
+
 @pytest.fixture(scope="session")
 def flexgear_path() -> Path:
     """The packaged FlexGear.fmu."""
@@ -34,9 +41,7 @@ def flexgear_path() -> Path:
 @pytest.fixture(scope="session")
 def flexgear(flexgear_path: Path):
     """FlexGear.fmu, extracted once for the session, with its model description."""
-    unzipdir = fresh_extraction(flexgear_path)
-    yield Fmu(flexgear_path, unzipdir)
-    shutil.rmtree(unzipdir, ignore_errors=True)
+    yield from _extracted(flexgear_path)
 
 
 
@@ -50,9 +55,7 @@ def landing_path() -> Path:
 @pytest.fixture(scope="session")
 def landing(landing_path: Path):
     """FlexGearLanding.fmu, extracted once for the session, with its model description."""
-    unzipdir = fresh_extraction(landing_path)
-    yield Fmu(landing_path, unzipdir, validate=True)
-    shutil.rmtree(unzipdir, ignore_errors=True)
+    yield from _extracted(landing_path, validate=True)
 
 
 # The gear FMUs for the tests that hold for every FMU of the project (docs/FMU.md §1-§3) and are
@@ -74,6 +77,4 @@ def gear_fmu_validates(gear_fmu_path: Path) -> bool:
 @pytest.fixture(scope="session")
 def gear_fmu(gear_fmu_path: Path, gear_fmu_validates: bool):
     """Each gear FMU in turn, extracted once for the session."""
-    unzipdir = fresh_extraction(gear_fmu_path)
-    yield Fmu(gear_fmu_path, unzipdir, validate=gear_fmu_validates)
-    shutil.rmtree(unzipdir, ignore_errors=True)
+    yield from _extracted(gear_fmu_path, validate=gear_fmu_validates)
