@@ -106,6 +106,14 @@ class CapturedLog:
         self.records.clear()
 
 
+def assert_error_logged(log: CapturedLog, *fragments: str):
+    """An error-level message containing every fragment (case-insensitive) reached the logger."""
+    wanted = [f.lower() for f in fragments]
+    assert any(all(w in r.message.lower() for w in wanted) for r in log.errors()), (
+        f"no error message containing {fragments!r}; log:\n{log.text()}"
+    )
+
+
 def call_status(function, *args) -> int:
     """Call an fmpy FMU method and return the FMI status instead of raising."""
     try:
@@ -179,9 +187,13 @@ class Instance:
         self.log = log
         self.time = 0.0
 
-    def initialize(self, start_values: dict[str, float | int | bool], tolerance=None) -> None:
+    def enter_initialization_mode(self, tolerance=None) -> None:
+        """fmi2SetupExperiment from t = 0, then fmi2EnterInitializationMode."""
         self.slave.setupExperiment(tolerance=tolerance, startTime=0.0)
         self.slave.enterInitializationMode()
+
+    def initialize(self, start_values: dict[str, float | int | bool], tolerance=None) -> None:
+        self.enter_initialization_mode(tolerance)
         for name, value in start_values.items():
             self.set(name, value)
         self.slave.exitInitializationMode()

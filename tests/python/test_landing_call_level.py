@@ -1,5 +1,6 @@
 """FlexGearLanding.fmu at the C boundary: instantiation, the FMI 2.0 state machine, the per-variable
-set rules and every value rule of docs/LANDING.md with its message (docs/FMU.md §3)."""
+set rules and every value rule of docs/LANDING.md with its message (docs/FMU.md §3). The rules it
+shares with FlexGear.fmu are in test_gear_call_level.py."""
 
 import math
 from ctypes import byref
@@ -9,17 +10,9 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2CoSimulation, fmi2Error, fmi2ModelExchange, fmi2OK
 
 import landing_spec as spec
-from fmu_harness import CapturedLog, call_status
+from fmu_harness import CapturedLog, assert_error_logged, call_status
 
 INSTANTIATE_CYCLES = 200
-
-
-def assert_error_logged(log: CapturedLog, *fragments: str):
-    """An error-level message containing every fragment (case-insensitive) reached the logger."""
-    wanted = [f.lower() for f in fragments]
-    assert any(all(w in r.message.lower() for w in wanted) for r in log.errors()), (
-        f"no error message containing {fragments!r}; log:\n{log.text()}"
-    )
 
 
 def raw_instantiate(landing, log: CapturedLog, name: bytes, kind: int, guid: str):
@@ -74,34 +67,6 @@ def test_empty_or_blank_instance_name_is_refused(landing, name):
 # ---- state machine ------------------------------------------------------------------------------
 
 
-def test_do_step_before_initialization_is_refused(landing):
-    with landing.instance(initialize=False) as fmu:
-        assert call_status(fmu.slave.doStep, 0.0, 1e-3) == fmi2Error
-        assert_error_logged(fmu.log, "fmi2DoStep: not allowed in state instantiated")
-
-
-def test_get_before_initialization_mode_is_refused(landing):
-    with landing.instance(initialize=False) as fmu:
-        assert call_status(fmu.slave.getReal, [landing.vr("fuselage.y")]) == fmi2Error
-        assert_error_logged(fmu.log, "fmi2GetReal: not allowed in state instantiated")
-
-
-def test_exit_initialization_without_enter_is_refused(landing):
-    with landing.instance(initialize=False) as fmu:
-        fmu.slave.setupExperiment(startTime=0.0)
-        assert call_status(fmu.slave.exitInitializationMode) == fmi2Error
-        assert_error_logged(fmu.log, "fmi2ExitInitializationMode: not allowed in state instantiated")
-
-
-def test_do_step_in_initialization_mode_is_refused(landing):
-    with landing.instance(initialize=False) as fmu:
-        fmu.slave.setupExperiment(startTime=0.0)
-        fmu.slave.enterInitializationMode()
-        assert fmu.get("leg.length") == spec.DEFAULTS["leg.length"]  # getters are allowed here
-        assert call_status(fmu.slave.doStep, 0.0, 1e-3) == fmi2Error
-        assert_error_logged(fmu.log, "fmi2DoStep: not allowed in state initializationMode")
-
-
 @pytest.mark.parametrize("call", ["setupExperiment", "enterInitializationMode"])
 def test_initialization_calls_after_initialization_are_refused(landing, call):
     args = {"setupExperiment": (None, 0.0), "enterInitializationMode": ()}[call]
@@ -116,31 +81,6 @@ def test_do_step_after_terminate_is_refused(landing):
         fmu.slave.terminate()
         assert call_status(fmu.slave.doStep, 1e-3, 1e-3) == fmi2Error
         assert_error_logged(fmu.log, "fmi2DoStep: not allowed in state terminated")
-
-
-def test_after_an_error_do_step_is_refused_and_reset_recovers(landing):
-    with landing.instance() as fmu:
-        assert call_status(fmu.slave.setReal, [landing.vr("fuselage.y")], [0.1]) == fmi2Error
-        fmu.log.clear()
-        assert call_status(fmu.slave.doStep, 0.0, 1e-3) == fmi2Error
-        assert_error_logged(fmu.log, "fmi2DoStep: not allowed in state error")
-        assert call_status(fmu.slave.reset) == fmi2OK
-        fmu.initialize({})
-        fmu.step_to(1e-3)
-
-
-def test_communication_point_must_match_the_instance_time(landing):
-    with landing.instance() as fmu:
-        fmu.step_to(1e-3)
-        assert call_status(fmu.slave.doStep, 5e-3, 1e-3) == fmi2Error
-        assert_error_logged(fmu.log, "fmi2DoStep")
-
-
-@pytest.mark.parametrize("step", [0.0, -1e-3, math.nan, math.inf])
-def test_non_positive_or_non_finite_step_is_refused(landing, step):
-    with landing.instance() as fmu:
-        assert call_status(fmu.slave.doStep, 0.0, step) == fmi2Error
-        assert_error_logged(fmu.log, "fmi2DoStep")
 
 
 def test_unsupported_functions_name_themselves(landing):
@@ -196,24 +136,6 @@ def test_fixed_parameters_are_refused_after_initialization(landing, name, value)
         assert status == fmi2Error
         assert_error_logged(fmu.log, name, "fixed")
         assert fmu.get(name) == before
-
-
-def test_tunable_parameter_may_change_between_steps(landing):
-    with landing.instance() as fmu:
-        fmu.step_to(1e-3)
-        fmu.set("controller.kp", 3000.0)
-        fmu.step_to(2e-3)
-        assert fmu.get("controller.kp") == 3000.0
-        assert fmu.log.errors() == []
-
-
-def test_unknown_value_reference_is_named(landing):
-    unknown = 1 + max(v.valueReference for v in landing.description.modelVariables)
-    for function, args in (("getReal", ([unknown],)), ("setReal", ([unknown], [1.0]))):
-        # A fresh instance each: after the first fmi2Error only getters are allowed.
-        with landing.instance() as fmu:
-            assert call_status(getattr(fmu.slave, function), *args) == fmi2Error
-            assert_error_logged(fmu.log, str(unknown))
 
 
 def test_zero_value_references_are_valid(landing):
@@ -286,8 +208,7 @@ def value_text(value) -> str:
 @pytest.mark.parametrize("name, value, rule", BAD_VALUES, ids=[f"{n}={v}" for n, v, _ in BAD_VALUES])
 def test_bad_value_is_refused_at_set_with_its_rule(landing, name, value, rule):
     with landing.instance(initialize=False) as fmu:
-        fmu.slave.setupExperiment(startTime=0.0)
-        fmu.slave.enterInitializationMode()
+        fmu.enter_initialization_mode()
         with pytest.raises(FMICallException) as refused:
             fmu.set(name, value)
         assert refused.value.status == fmi2Error
@@ -318,8 +239,7 @@ def test_bad_tunable_or_input_is_refused_while_stepping(landing, name, value):
 def exit_status(landing, values: dict) -> tuple[int, CapturedLog]:
     """Set `values` in order in initialization mode (each must be accepted), then exit it."""
     with landing.instance(initialize=False) as fmu:
-        fmu.slave.setupExperiment(startTime=0.0)
-        fmu.slave.enterInitializationMode()
+        fmu.enter_initialization_mode()
         for name, value in values.items():
             fmu.set(name, value)  # raises if refused at set time
         status = call_status(fmu.slave.exitInitializationMode)
@@ -365,8 +285,7 @@ def test_consistent_friction_is_accepted_in_either_order(landing, values):
 
 def test_single_value_rule_is_refused_while_a_two_parameter_rule_is_pending(landing):
     with landing.instance(initialize=False) as fmu:
-        fmu.slave.setupExperiment(startTime=0.0)
-        fmu.slave.enterInitializationMode()
+        fmu.enter_initialization_mode()
         fmu.set("friction.coulomb", 0.8)
         with pytest.raises(FMICallException):
             fmu.set("friction.sigma0", 0.0)

@@ -55,8 +55,7 @@ def test_gear_is_placed_from_the_deck_inputs_at_exit_of_initialization(landing, 
         # Earlier deck values, in the instantiated state: superseded below.
         for name in DECK:
             fmu.set(name, 0.5)
-        fmu.slave.setupExperiment(startTime=0.0)
-        fmu.slave.enterInitializationMode()
+        fmu.enter_initialization_mode()
         first, second = (INIT, DECK) if order == "parameters-first" else (DECK, INIT)
         for name, value in {**first, **second}.items():
             fmu.set(name, value)
