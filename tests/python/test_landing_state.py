@@ -2,16 +2,20 @@
 middle of a landing (also across processes and into an instance of other parameters), corrupted
 bytes are refused, fmi2Reset reproduces a fresh run (docs/FMU.md §3)."""
 
-import subprocess
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 from fmpy.fmi2 import fmi2Error
 
 import landing_spec as spec
-from fmu_harness import Fmu, call_status, grid
+from fmu_harness import call_status, grid
+from state_checks import (
+    assert_rows_bitwise_equal,
+    check_corruptions_refused,
+    check_state_from_another_process,
+    continuations_around_set_state,
+    restore_serialized_state,
+    serialize_current_state,
+)
 
 # A landing that exercises what a state must carry: fixed and tunable parameters off their
 # defaults, an input with a slope, the integrator's step memory and the held landing metrics.
@@ -39,20 +43,14 @@ def continuation(fmu, start: float = SPLIT) -> tuple[np.ndarray, list]:
 
 def assert_bitwise_equal(a, b):
     (ra, ba), (rb, bb) = a, b
-    assert ra.shape == rb.shape
-    differing = np.flatnonzero(np.any(ra.view(np.uint64) != rb.view(np.uint64), axis=1))
-    assert differing.size == 0, f"first differing row {differing[:1]}: {ra[differing[:1]]} vs {rb[differing[:1]]}"
+    assert_rows_bitwise_equal(ra, rb)
     assert ba == bb
 
 
 def test_get_set_state_continues_bit_for_bit_mid_landing(landing):
     with landing.instance(SETUP) as fmu:
         prepare(fmu)
-        state = fmu.slave.getFMUstate()
-        first = continuation(fmu)
-        fmu.slave.setFMUstate(state)
-        second = continuation(fmu)
-        fmu.slave.freeFMUstate(state)
+        first, second = continuations_around_set_state(fmu, continuation)
     assert_bitwise_equal(first, second)
     rows = first[0]
     force = rows[:, 1 + spec.REAL_OUTPUTS.index("footR.normalForce")]
@@ -61,35 +59,30 @@ def test_get_set_state_continues_bit_for_bit_mid_landing(landing):
 
 def test_set_state_restores_a_tunable_changed_since(landing):
     """The saved state carries the parameters: a gain changed after fmi2GetFMUstate is undone."""
-    with landing.instance(SETUP) as fmu:
-        prepare(fmu)
-        state = fmu.slave.getFMUstate()
-        first = continuation(fmu)
-        fmu.slave.setFMUstate(state)
+
+    def change_gains_and_restore_again(fmu, state):
         fmu.set("controller.kp", 500.0)
         fmu.set("controller.lambda", 0.5)
         fmu.slave.setFMUstate(state)
         assert fmu.get("controller.kp") == SETUP["controller.kp"]
-        second = continuation(fmu)
-        fmu.slave.freeFMUstate(state)
+
+    with landing.instance(SETUP) as fmu:
+        prepare(fmu)
+        first, second = continuations_around_set_state(fmu, continuation, change_gains_and_restore_again)
     assert_bitwise_equal(first, second)
 
 
 def serialized_state(landing, setup=SETUP) -> tuple[bytes, tuple[np.ndarray, list]]:
     with landing.instance(setup) as fmu:
         prepare(fmu)
-        state = fmu.slave.getFMUstate()
-        data = fmu.slave.serializeFMUstate(state)
-        fmu.slave.freeFMUstate(state)
+        data = serialize_current_state(fmu.slave)
         return data, continuation(fmu)
 
 
 def restored_continuation(landing, data: bytes):
     """Restored into an instance initialized with the default parameters."""
     with landing.instance() as fmu:
-        state = fmu.slave.deSerializeFMUstate(data)
-        fmu.slave.setFMUstate(state)
-        fmu.slave.freeFMUstate(state)
+        restore_serialized_state(fmu.slave, data)
         for name, value in SETUP.items():
             assert fmu.get(name) == value, name
         return continuation(fmu)
@@ -106,62 +99,27 @@ def test_serialized_state_of_another_chain_restores_its_size(landing):
     setup = {**SETUP, "leg.chain": 2, "leg.joints": 4}
     data, original = serialized_state(landing, setup)
     with landing.instance() as fmu:
-        state = fmu.slave.deSerializeFMUstate(data)
-        fmu.slave.setFMUstate(state)
-        fmu.slave.freeFMUstate(state)
+        restore_serialized_state(fmu.slave, data)
         assert (fmu.get("leg.chain"), fmu.get("leg.joints")) == (2, 4)
         restored = continuation(fmu)
     assert_bitwise_equal(original, restored)
 
 
-SERIALIZE_IN_CHILD = """
-import sys
-sys.path.insert(0, {here!r})
-from fmu_harness import Fmu
-import test_landing_state
-data, _ = test_landing_state.serialized_state(Fmu({fmu!r}, validate={validate!r}))
-sys.stdout.buffer.write(data)
-"""
-
-
 def test_serialized_state_from_another_process(landing):
-    here = str(Path(__file__).resolve().parent)
-    script = SERIALIZE_IN_CHILD.format(here=here, fmu=landing.path, validate=landing.validate)
-    child = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=120)
-    assert child.returncode == 0, child.stderr.decode(errors="replace")
-    data, original = serialized_state(landing)
-    assert child.stdout == data
-    assert_bitwise_equal(original, restored_continuation(landing, child.stdout))
-
-
-def corruptions(data: bytes):
-    yield "empty", b""
-    yield "truncated by one byte", data[:-1]
-    yield "half", data[: len(data) // 2]
-    yield "one byte longer", data + b"\0"
-    for where in (0, 8, len(data) // 2, len(data) - 5, len(data) - 1):
-        flipped = bytearray(data)
-        flipped[where] ^= 0x01
-        yield f"bit flipped at byte {where}", bytes(flipped)
+    check_state_from_another_process(
+        "test_landing_state", landing, serialized_state, restored_continuation, assert_bitwise_equal
+    )
 
 
 def test_corrupted_serialized_state_is_refused(landing):
     data, _ = serialized_state(landing)
-    with landing.instance() as fmu:
-        for label, bad in corruptions(data):
-            assert call_status(fmu.slave.deSerializeFMUstate, bad) == fmi2Error, label
-            assert fmu.log.errors(), f"{label}: refused without a logged reason"
-            fmu.log.clear()
-        # The instance is still usable after refusing them.
-        restored = fmu.slave.deSerializeFMUstate(data)
-        fmu.slave.freeFMUstate(restored)
+    flipped_bytes = (0, 8, len(data) // 2, len(data) - 5, len(data) - 1)
+    check_corruptions_refused(landing, data, flipped_bytes, logged_reason=True)
 
 
 def test_state_of_another_fmu_is_refused(landing, flexgear):
     with flexgear.instance() as other:
-        state = other.slave.getFMUstate()
-        foreign = other.slave.serializeFMUstate(state)
-        other.slave.freeFMUstate(state)
+        foreign = serialize_current_state(other.slave)
     with landing.instance() as fmu:
         assert call_status(fmu.slave.deSerializeFMUstate, foreign) == fmi2Error
         assert fmu.log.errors()
@@ -176,8 +134,7 @@ def fresh_run(landing):
 def test_reset_reproduces_a_fresh_run(landing, stop_in):
     expected = fresh_run(landing)
     with landing.instance(initialize=False) as fmu:
-        fmu.slave.setupExperiment(startTime=0.0)
-        fmu.slave.enterInitializationMode()
+        fmu.enter_initialization_mode()
         fmu.set("leg.length", 0.3)  # fixed parameters, back to their start values after the reset
         fmu.set("leg.chain", 2)
         fmu.set("deck.y", 0.2)  # an input, back to 0: the gear is placed from it
@@ -197,22 +154,16 @@ def test_reset_reproduces_a_fresh_run(landing, stop_in):
 def initialization_mode_state(landing, values: dict) -> bytes:
     """The serialized state of an instance in initialization mode with `values` set in order."""
     with landing.instance(initialize=False) as fmu:
-        fmu.slave.setupExperiment(startTime=0.0)
-        fmu.slave.enterInitializationMode()
+        fmu.enter_initialization_mode()
         for name, value in values.items():
             fmu.set(name, value)
-        state = fmu.slave.getFMUstate()
-        data = fmu.slave.serializeFMUstate(state)
-        fmu.slave.freeFMUstate(state)
-        return data
+        return serialize_current_state(fmu.slave)
 
 
 def restore_and_finish_initialization(landing, data: bytes, then: dict):
     """Restore `data` into a fresh instance, set `then`, exit initialization mode, take a step."""
     with landing.instance(initialize=False) as fmu:
-        state = fmu.slave.deSerializeFMUstate(data)
-        fmu.slave.setFMUstate(state)
-        fmu.slave.freeFMUstate(state)
+        restore_serialized_state(fmu.slave, data)
         for name, value in then.items():
             fmu.set(name, value)
         fmu.slave.exitInitializationMode()

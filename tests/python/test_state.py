@@ -1,15 +1,19 @@
 """FMU state: get/set, serialize/deserialize (also across processes), reset (docs/FMU.md §3)."""
 
-import subprocess
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 from fmpy.fmi2 import fmi2Error
 
 from fmu_harness import call_status, grid
 from spec_tables import OUTPUTS
+from state_checks import (
+    assert_rows_bitwise_equal,
+    check_corruptions_refused,
+    check_state_from_another_process,
+    continuations_around_set_state,
+    restore_serialized_state,
+    serialize_current_state,
+)
 
 # A run that exercises everything a state must carry: a tunable parameter changed, an input
 # set, integrator step-size memory built up over a second of 1 ms steps.
@@ -23,94 +27,45 @@ def prepare(fmu):
 
 
 def continuation(fmu) -> np.ndarray:
+    fmu.time = SPLIT
     return fmu.run(grid(SPLIT, STOP, 1e-3), OUTPUTS)
-
-
-def assert_bitwise_equal(a: np.ndarray, b: np.ndarray):
-    assert a.shape == b.shape
-    differing = np.flatnonzero(np.any(a.view(np.uint64) != b.view(np.uint64), axis=1))
-    assert differing.size == 0, f"first differing row {differing[:1]}: {a[differing[:1]]} vs {b[differing[:1]]}"
 
 
 def test_get_set_state_continues_bit_for_bit(flexgear):
     with flexgear.instance(SETUP) as fmu:
         prepare(fmu)
-        state = fmu.slave.getFMUstate()
-        first = continuation(fmu)
-        fmu.slave.setFMUstate(state)
-        fmu.time = SPLIT
-        second = continuation(fmu)
-        fmu.slave.freeFMUstate(state)
-    assert_bitwise_equal(first, second)
+        first, second = continuations_around_set_state(fmu, continuation)
+    assert_rows_bitwise_equal(first, second)
     assert np.ptp(first[:, 1]) > 0  # the roll moves over the compared interval
 
 
 def serialized_state(flexgear) -> tuple[bytes, np.ndarray]:
     with flexgear.instance(SETUP) as fmu:
         prepare(fmu)
-        state = fmu.slave.getFMUstate()
-        data = fmu.slave.serializeFMUstate(state)
-        fmu.slave.freeFMUstate(state)
+        data = serialize_current_state(fmu.slave)
         return data, continuation(fmu)
 
 
 def restored_continuation(flexgear, data: bytes) -> np.ndarray:
     with flexgear.instance() as fmu:
-        state = fmu.slave.deSerializeFMUstate(data)
-        fmu.slave.setFMUstate(state)
-        fmu.slave.freeFMUstate(state)
-        fmu.time = SPLIT
+        restore_serialized_state(fmu.slave, data)
         return continuation(fmu)
 
 
 def test_serialized_state_continues_bit_for_bit_in_a_fresh_instance(flexgear):
     data, original = serialized_state(flexgear)
-    assert_bitwise_equal(original, restored_continuation(flexgear, data))
-
-
-SERIALIZE_IN_CHILD = """
-import sys
-sys.path.insert(0, {here!r})
-from fmu_harness import Fmu
-import test_state
-data, _ = test_state.serialized_state(Fmu({fmu!r}))
-sys.stdout.buffer.write(data)
-"""
+    assert_rows_bitwise_equal(original, restored_continuation(flexgear, data))
 
 
 def test_serialized_state_from_another_process(flexgear):
-    here = str(Path(__file__).resolve().parent)
-    child = subprocess.run(
-        [sys.executable, "-c", SERIALIZE_IN_CHILD.format(here=here, fmu=flexgear.path)],
-        capture_output=True,
-        timeout=120,
+    check_state_from_another_process(
+        "test_state", flexgear, serialized_state, restored_continuation, assert_rows_bitwise_equal
     )
-    assert child.returncode == 0, child.stderr.decode(errors="replace")
-    data, original = serialized_state(flexgear)
-    assert child.stdout == data
-    assert_bitwise_equal(original, restored_continuation(flexgear, child.stdout))
-
-
-def corruptions(data: bytes):
-    yield "empty", b""
-    yield "truncated by one byte", data[:-1]
-    yield "half", data[: len(data) // 2]
-    yield "one byte longer", data + b"\0"
-    for where in (0, len(data) // 2, len(data) - 1):
-        flipped = bytearray(data)
-        flipped[where] ^= 0x01
-        yield f"bit flipped at byte {where}", bytes(flipped)
 
 
 def test_corrupted_serialized_state_is_refused(flexgear):
     data, _ = serialized_state(flexgear)
-    with flexgear.instance() as fmu:
-        for label, bad in corruptions(data):
-            assert call_status(fmu.slave.deSerializeFMUstate, bad) == fmi2Error, label
-            fmu.log.clear()
-        # The instance is still usable after refusing them.
-        restored = fmu.slave.deSerializeFMUstate(data)
-        fmu.slave.freeFMUstate(restored)
+    check_corruptions_refused(flexgear, data, (0, len(data) // 2, len(data) - 1), logged_reason=False)
 
 
 def fresh_run(flexgear) -> np.ndarray:
@@ -122,8 +77,7 @@ def fresh_run(flexgear) -> np.ndarray:
 def test_reset_reproduces_a_fresh_run(flexgear, stop_in):
     expected = fresh_run(flexgear)
     with flexgear.instance(initialize=False) as fmu:
-        fmu.slave.setupExperiment(startTime=0.0)
-        fmu.slave.enterInitializationMode()
+        fmu.enter_initialization_mode()
         fmu.set("leg.length", 0.3)  # a fixed parameter, back to its start value after the reset
         fmu.set("init.roll", 0.05)
         if stop_in == "stepping":
@@ -135,7 +89,7 @@ def test_reset_reproduces_a_fresh_run(flexgear, stop_in):
         fmu.initialize({})
         assert fmu.get("leg.length") == 0.25
         after_reset = fmu.run(grid(0.0, 0.5, 1e-3), OUTPUTS)
-    assert_bitwise_equal(expected, after_reset)
+    assert_rows_bitwise_equal(expected, after_reset)
 
 
 # fmi2StatusKind values (FMI 2.0 §4.2.3).
