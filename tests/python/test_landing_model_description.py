@@ -9,6 +9,7 @@ import pytest
 from fmpy.validation import validate_fmu
 
 import landing_spec as spec
+from description_checks import assert_archive_layout, contract_violations, start_value_mismatches
 
 # Start values are decimal literals in the XML; the doc's figures are the same literals, so only the
 # float parsing of one literal can differ: none.
@@ -28,13 +29,7 @@ def test_boolean_outputs_are_the_documented_ones(landing):
 
 
 def test_archive_layout(landing_path):
-    with zipfile.ZipFile(landing_path) as archive:
-        names = set(archive.namelist())
-        methods = {info.filename: info.compress_type for info in archive.infolist()}
-    for required in ("modelDescription.xml", f"binaries/linux64/{spec.MODEL_IDENTIFIER}.so", "documentation/index.html"):
-        assert required in names, f"{required} missing from the archive: {sorted(names)}"
-    assert not any("\\" in n for n in names), "archive paths must use forward slashes"
-    assert all(m == zipfile.ZIP_DEFLATED for n, m in methods.items() if not n.endswith("/")), methods
+    assert_archive_layout(landing_path, spec.MODEL_IDENTIFIER)
 
 
 def test_identity_and_capabilities(landing):
@@ -65,14 +60,7 @@ def test_default_experiment(landing):
     ids=["fixed-parameters", "tunable-parameters", "inputs", "real-outputs", "boolean-outputs"],
 )
 def test_contract_variables(landing, names, causality, variability):
-    wrong = []
-    for name in names:
-        v = landing.variables.get(name)
-        if v is None:
-            wrong.append(f"{name}: missing")
-        elif v.causality != causality or (variability and v.variability != variability):
-            wrong.append(f"{name}: {v.causality}/{v.variability}, expected {causality}/{variability}")
-    assert wrong == []
+    assert contract_violations(landing, names, causality, variability) == []
 
 
 def test_inputs_start_at_zero(landing):
@@ -143,12 +131,7 @@ def test_coded_parameters_are_integers_with_their_values_documented(landing, nam
 
 
 def test_start_values_are_the_documented_defaults(landing):
-    wrong = {}
-    for name, expected in spec.DEFAULTS.items():
-        start = landing.variable(name).start
-        if start is None or not math.isclose(float(start), expected, rel_tol=START_REL_TOL, abs_tol=0.0):
-            wrong[name] = (start, expected)
-    assert wrong == {}
+    assert start_value_mismatches(landing, spec.DEFAULTS, START_REL_TOL) == {}
 
 
 def test_integer_parameters_are_integers(landing):

@@ -1,14 +1,17 @@
 """modelDescription.xml: fmpy's validation and the interface contract of docs/FMU.md §1-§2, §4."""
 
 import math
-import zipfile
 
 import pytest
 from fmpy.validation import validate_fmu
 
 from closed_forms import Parameters
+from description_checks import assert_archive_layout, contract_violations, start_value_mismatches
 from spec_tables import CALCULATED_PARAMETERS, DEFAULTS, FIXED_PARAMETERS, INPUTS, OUTPUTS, TUNABLE_PARAMETERS
 
+# Start values are decimal literals in the XML, the defaults the same literals: only the float
+# parsing of one literal could differ, and it does not.
+START_REL_TOL = 1e-15
 # Calculated parameters are closed forms (ω₁ an eigenvalue of a 2×2 problem): only rounding differs.
 CLOSED_FORM_REL_TOL = 1e-9
 
@@ -18,13 +21,7 @@ def test_fmpy_validation_finds_no_problem(flexgear_path):
 
 
 def test_archive_layout(flexgear_path):
-    with zipfile.ZipFile(flexgear_path) as archive:
-        names = set(archive.namelist())
-        methods = {info.filename: info.compress_type for info in archive.infolist()}
-    for required in ("modelDescription.xml", "binaries/linux64/FlexGear.so", "documentation/index.html"):
-        assert required in names, f"{required} missing from the archive: {sorted(names)}"
-    assert not any("\\" in n for n in names), "archive paths must use forward slashes"
-    assert all(m == zipfile.ZIP_DEFLATED for n, m in methods.items() if not n.endswith("/")), methods
+    assert_archive_layout(flexgear_path, "FlexGear")
 
 
 def test_identity_and_capabilities(flexgear):
@@ -59,14 +56,7 @@ def test_default_experiment(flexgear):
     ids=["fixed-parameters", "tunable-parameters", "inputs", "outputs", "calculated-parameters"],
 )
 def test_contract_variables(flexgear, names, causality, variability):
-    wrong = []
-    for name in names:
-        v = flexgear.variables.get(name)
-        if v is None:
-            wrong.append(f"{name}: missing")
-        elif v.causality != causality or (variability and v.variability != variability):
-            wrong.append(f"{name}: {v.causality}/{v.variability}, expected {causality}/{variability}")
-    assert wrong == []
+    assert contract_violations(flexgear, names, causality, variability) == []
 
 
 def test_outputs_of_model_structure_are_the_outputs(flexgear):
@@ -95,12 +85,7 @@ def test_reference_source_is_an_integer_with_its_values_documented(flexgear):
 
 
 def test_start_values_are_the_model_defaults(flexgear):
-    wrong = {}
-    for name, expected in DEFAULTS.items():
-        start = flexgear.variable(name).start
-        if start is None or not math.isclose(float(start), expected, rel_tol=1e-15, abs_tol=0.0):
-            wrong[name] = (start, expected)
-    assert wrong == {}
+    assert start_value_mismatches(flexgear, DEFAULTS, START_REL_TOL) == {}
     assert flexgear.variable("model.nonlinear").start in ("true", "1", True)
 
 
