@@ -12,14 +12,12 @@ from __future__ import annotations
 
 import math
 import sys
-import xml.etree.ElementTree as ET
-import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from fmu_harness import BUILD_COMMAND, fmu_dir
+from ssp_engines import built_ssp, ecos_series, inline_parameter_set, libcosim_series, read_ssd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "examples"))
 
@@ -28,7 +26,6 @@ from deck_coupling import run_master  # noqa: E402
 STEP = 0.01
 STOP = 20.0
 STEPS = round(STOP / STEP)
-NANOSECONDS_PER_SECOND = 1_000_000_000
 
 # Multiplying by -1 is exact in floating point: the gear sees minus the deck's roll bit for bit.
 SIGN_EXACT = 0.0
@@ -50,20 +47,12 @@ GEAR_NAMES = ("deck.roll", "reference.roll", "fuselage.roll")
 
 @pytest.fixture(scope="module")
 def ssp_path() -> Path:
-    path = fmu_dir() / "FlexGearOnDeck.ssp"
-    if not path.is_file():
-        pytest.fail(f"{path} does not exist. Build it first, from the repository root: {BUILD_COMMAND}", pytrace=False)
-    return path
+    return built_ssp("FlexGearOnDeck.ssp")
 
 
 @pytest.fixture(scope="module")
 def ecos_parameter_set(ssp_path: Path) -> str:
-    """The name of the SSD's inline parameter set: Ecos applies a set only when `init` names it."""
-    with zipfile.ZipFile(ssp_path) as archive:
-        root = ET.fromstring(archive.read("SystemStructure.ssd"))
-    ssv = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
-    (name,) = {s.get("name") for s in root.iter(f"{ssv}ParameterSet")}
-    return name
+    return inline_parameter_set(read_ssd(ssp_path))
 
 
 def assert_reference(run: dict[str, np.ndarray]) -> None:
@@ -81,58 +70,26 @@ def engine_times() -> np.ndarray:
 @pytest.fixture(scope="module")
 def libcosim_run(ssp_path: Path) -> dict[str, np.ndarray]:
     """Series at t_1 .. t_N of libcosim's run of the SSP: gear's GEAR_NAMES and deck's `roll`."""
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.ERROR)
-    execution = CosimExecution.from_ssp_file(str(ssp_path), step_size=round(STEP * NANOSECONDS_PER_SECOND))
-    assert execution.num_slaves() == 2
-    gear = execution.slave_index_from_instance_name("gear")
-    deck = execution.slave_index_from_instance_name("deck")
-    gear_vr = {v.name.decode(): v.reference for v in execution.slave_variables(gear)}
-    deck_vr = {v.name.decode(): v.reference for v in execution.slave_variables(deck)}
-    observer = CosimObserver.create_last_value()
-    execution.add_observer(observer=observer)
-    rows = []
-    for _ in range(STEPS):
-        assert execution.step(step_count=1), execution.status()
-        gear_values = observer.last_real_values(gear, [gear_vr[n] for n in GEAR_NAMES])
-        rows.append([*gear_values, observer.last_real_values(deck, [deck_vr["roll"]])[0]])
-    assert execution.status().current_time == STEPS * round(STEP * NANOSECONDS_PER_SECOND)
-    columns = np.array(rows).T
-    return dict(zip((*GEAR_NAMES, "roll"), columns))
+    return libcosim_series(ssp_path, STEP, STEPS, GEAR_NAMES, (), ("roll",))
 
 
 @pytest.fixture(scope="module")
 def ecos_run(ssp_path: Path, ecos_parameter_set: str) -> dict[str, np.ndarray]:
     """Series at t_1 .. t_N of Ecos' run of the SSP, read by `instance::name` after each step."""
-    from ecospy import EcosLib, EcosSimulation
-
-    EcosLib.set_log_level("err")
-    rows = []
-    with EcosSimulation(ssp_path=str(ssp_path), step_size=STEP) as simulation:
-        assert simulation.init(parameter_set=ecos_parameter_set), EcosLib.get_last_error()
-        for _ in range(STEPS):
-            simulation.step(1)
-            rows.append([simulation.get_real(f"gear::{n}") for n in GEAR_NAMES] + [simulation.get_real("deck::roll")])
-        end_time = simulation.get_time()
-        simulation.terminate()
-    assert end_time == pytest.approx(STOP, rel=1e-12)
-    return dict(zip((*GEAR_NAMES, "roll"), np.array(rows).T))
+    return ecos_series(ssp_path, ecos_parameter_set, STEP, STEPS, STOP, GEAR_NAMES, (), ("roll",))
 
 
 def test_libcosim_gear_receives_minus_the_deck_roll(libcosim_run):
     """libcosim's observer reports an input as the value the gear stepped with, set by the
     previous transfer: gear.deck.roll(t_k) = -deck.roll(t_(k-1))."""
-    roll, gear_roll = libcosim_run["roll"], libcosim_run["deck.roll"]
+    roll, gear_roll = libcosim_run["deck::roll"], libcosim_run["deck.roll"]
     assert np.max(np.abs(roll)) > MEANINGFUL_ROLL
     assert np.max(np.abs(gear_roll[1:] + roll[:-1])) <= SIGN_EXACT
 
 
 def test_ecos_gear_receives_minus_the_deck_roll(ecos_run):
     """Ecos reports the input as just transferred: gear.deck.roll(t_k) = -deck.roll(t_k)."""
-    roll, gear_roll = ecos_run["roll"], ecos_run["deck.roll"]
+    roll, gear_roll = ecos_run["deck::roll"], ecos_run["deck.roll"]
     assert np.max(np.abs(roll)) > MEANINGFUL_ROLL
     assert np.max(np.abs(gear_roll + roll)) <= SIGN_EXACT
 
@@ -150,7 +107,7 @@ def test_fmpy_master_matches_libcosim_and_ecos(libcosim_run, ecos_run):
     master = run_master(stop_time=STOP, step_size=STEP, input_derivatives=False, reference_source=2)
     assert len(master.time) == STEPS + 1 and master.time[-1] == pytest.approx(STOP)
     # The master drives the same deck: its roll series is libcosim's.
-    assert np.max(np.abs(master.series["roll"][1:] - libcosim_run["roll"])) <= TIME_GRID_ROUNDING
+    assert np.max(np.abs(master.series["roll"][1:] - libcosim_run["deck::roll"])) <= TIME_GRID_ROUNDING
     end = master.series["fuselage.roll"][-1]
     assert abs(end - libcosim_run["fuselage.roll"][-1]) <= SAME_INPUTS_FUSELAGE_ROLL
     assert abs(end - ecos_run["fuselage.roll"][-1]) <= SAME_INPUTS_FUSELAGE_ROLL

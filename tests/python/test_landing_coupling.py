@@ -20,13 +20,12 @@ import dataclasses
 import math
 import sys
 import xml.etree.ElementTree as ET
-import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from fmu_harness import BUILD_COMMAND, fmu_dir
+from ssp_engines import SSV, built_ssp, ecos_series, inline_parameter_set, libcosim_series, read_ssd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "examples"))
 
@@ -35,8 +34,6 @@ from deck_landing import run_landing, slide  # noqa: E402
 
 SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
 SSC = "{http://ssp-standard.org/SSP1/SystemStructureCommon}"
-SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
-NANOSECONDS_PER_SECOND = 1_000_000_000
 # FlexGearLanding's default communication step (its DefaultExperiment stepSize): the contact
 # (2e5 N/m on a 20 kg vehicle, about 16 Hz per foot, and the legs' modes) is resolved inside
 # the FMU; 1 ms keeps the zero-order hold of the deck's motion (at most 3 m/s) below 3 mm.
@@ -107,16 +104,12 @@ SAME_INPUTS_SMOOTH_METRIC = 5e-5  # relative (stress ratio, slide)
 
 @pytest.fixture(scope="module")
 def ssp_path() -> Path:
-    path = fmu_dir() / "FlexGearLandingOnDeck.ssp"
-    if not path.is_file():
-        pytest.fail(f"{path} does not exist. Build it first, from the repository root: {BUILD_COMMAND}", pytrace=False)
-    return path
+    return built_ssp("FlexGearLandingOnDeck.ssp")
 
 
 @pytest.fixture(scope="module")
 def ssd(ssp_path: Path) -> ET.Element:
-    with zipfile.ZipFile(ssp_path) as archive:
-        return ET.fromstring(archive.read("SystemStructure.ssd"))
+    return read_ssd(ssp_path)
 
 
 @pytest.fixture(scope="module")
@@ -146,9 +139,7 @@ def time_offset(ssd: ET.Element) -> float:
 
 @pytest.fixture(scope="module")
 def parameter_set(ssd: ET.Element) -> str:
-    """The name of the SSD's inline parameter set: Ecos applies a set only when `init` names it."""
-    (name,) = {s.get("name") for s in ssd.iter(f"{SSV}ParameterSet")}
-    return name
+    return inline_parameter_set(ssd)
 
 
 def test_ssd_connects_the_documented_signs(ssd: ET.Element):
@@ -165,56 +156,13 @@ def test_ssd_connects_the_documented_signs(ssd: ET.Element):
 @pytest.fixture(scope="module")
 def libcosim_run(ssp_path: Path, steps: int) -> dict[str, np.ndarray]:
     """Series at t_1 .. t_N of libcosim's run of the SSP (libcosim applies every parameter set)."""
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.ERROR)
-    step_ns = round(STEP * NANOSECONDS_PER_SECOND)
-    execution = CosimExecution.from_ssp_file(str(ssp_path), step_size=step_ns)
-    assert execution.num_slaves() == 2
-    gear = execution.slave_index_from_instance_name("gear")
-    deck = execution.slave_index_from_instance_name("deck")
-    gear_vr = {v.name.decode(): v.reference for v in execution.slave_variables(gear)}
-    deck_vr = {v.name.decode(): v.reference for v in execution.slave_variables(deck)}
-    observer = CosimObserver.create_last_value()
-    execution.add_observer(observer=observer)
-    rows = []
-    for _ in range(steps):
-        assert execution.step(step_count=1), execution.status()
-        rows.append(
-            [
-                *observer.last_real_values(gear, [gear_vr[n] for n in GEAR_REALS]),
-                *observer.last_boolean_values(gear, [gear_vr[n] for n in GEAR_BOOLEANS]),
-                *observer.last_real_values(deck, [deck_vr[n] for n in DECK_REALS]),
-            ]
-        )
-    assert execution.status().current_time == steps * step_ns
-    names = GEAR_REALS + GEAR_BOOLEANS + tuple(f"deck::{n}" for n in DECK_REALS)
-    return dict(zip(names, np.array(rows, dtype=float).T))
+    return libcosim_series(ssp_path, STEP, steps, GEAR_REALS, GEAR_BOOLEANS, DECK_REALS)
 
 
 @pytest.fixture(scope="module")
 def ecos_run(ssp_path: Path, parameter_set: str, steps: int, stop_time: float) -> dict[str, np.ndarray]:
     """Series at t_1 .. t_N of Ecos' run of the SSP with its parameter set, read by `instance::name`."""
-    from ecospy import EcosLib, EcosSimulation
-
-    EcosLib.set_log_level("err")
-    rows = []
-    with EcosSimulation(ssp_path=str(ssp_path), step_size=STEP) as simulation:
-        assert simulation.init(parameter_set=parameter_set), EcosLib.get_last_error()
-        for _ in range(steps):
-            simulation.step(1)
-            rows.append(
-                [simulation.get_real(f"gear::{n}") for n in GEAR_REALS]
-                + [float(simulation.get_bool(f"gear::{n}")) for n in GEAR_BOOLEANS]
-                + [simulation.get_real(f"deck::{n}") for n in DECK_REALS]
-            )
-        end_time = simulation.get_time()
-        simulation.terminate()
-    assert end_time == pytest.approx(stop_time, rel=1e-12)
-    names = GEAR_REALS + GEAR_BOOLEANS + tuple(f"deck::{n}" for n in DECK_REALS)
-    return dict(zip(names, np.array(rows, dtype=float).T))
+    return ecos_series(ssp_path, parameter_set, STEP, steps, stop_time, GEAR_REALS, GEAR_BOOLEANS, DECK_REALS)
 
 
 @pytest.fixture(scope="module")
