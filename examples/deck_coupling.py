@@ -26,13 +26,14 @@ largest tracking error and stress ratio.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import math
 import os
 import shutil
 import sys
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -125,21 +126,67 @@ def run_master(
     fmu_dir = default_fmu_dir()
     flexgear_fmu = Path(flexgear_fmu or fmu_dir / "FlexGear.fmu")
     deck_fmu = Path(deck_fmu or fmu_dir / "DeckMotion.fmu")
-    for path in (flexgear_fmu, deck_fmu):
+    with gear_and_deck(flexgear_fmu, deck_fmu, "deck-coupling-") as (gear, deck):
+        return _co_simulate(gear, deck, stop_time, step_size, input_derivatives, deck_parameters or {}, reference_source)
+
+
+@contextlib.contextmanager
+def gear_and_deck(gear_fmu: Path, deck_fmu: Path, workdir_prefix: str) -> Iterator[tuple[_Slave, _Slave]]:
+    """The gear (instance `gear`) and DeckMotion (instance `deck`) instantiated from FMUs extracted
+    into a temporary directory; both terminated and freed, the directory removed, afterwards."""
+    for path in (gear_fmu, deck_fmu):
         if not path.is_file():
             raise FileNotFoundError(f"{path} does not exist: build it with `cargo run --release -p build-fmu`")
-    workdir = tempfile.mkdtemp(prefix="deck-coupling-")
+    workdir = tempfile.mkdtemp(prefix=workdir_prefix)
     try:
         deck = _Slave(deck_fmu, "deck", workdir)
-        gear = _Slave(flexgear_fmu, "gear", workdir)
+        gear = _Slave(gear_fmu, "gear", workdir)
         try:
-            return _co_simulate(gear, deck, stop_time, step_size, input_derivatives, deck_parameters or {}, reference_source)
+            yield gear, deck
         finally:
             for fmu in (gear, deck):
                 fmu.slave.terminate()
                 fmu.slave.freeInstance()
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
+
+
+def deck_transfer(
+    gear: _Slave, deck: _Slave, deck_out: list[int], gear_in: list[int], signs: Sequence[float], input_derivatives: bool
+) -> Callable[[], None]:
+    """The transfer of DeckMotion's outputs `deck_out`, each times its sign, into the gear's inputs
+    `gear_in`; with `input_derivatives`, their exact first derivatives too. Multiplying by ±1 is
+    exact: the gear gets the deck's values bit for bit, signed."""
+
+    def pass_deck_motion() -> None:
+        gear.slave.setReal(gear_in, [sign * v for sign, v in zip(signs, deck.slave.getReal(deck_out))])
+        if input_derivatives:
+            rates = deck.slave.getRealOutputDerivatives(deck_out, [1] * len(deck_out))
+            gear.slave.setRealInputDerivatives(gear_in, [1] * len(gear_in), [sign * v for sign, v in zip(signs, rates)])
+
+    return pass_deck_motion
+
+
+def enter_initialization(gear: _Slave, deck: _Slave, stop_time: float) -> None:
+    """Initialization as libcosim does it starts here: both FMUs set up from 0 to `stop_time` and in
+    initialization mode; the caller exits the deck's (no inputs) first, then the gear's with its
+    parameters and the deck's initial motion set."""
+    for fmu in (deck, gear):
+        fmu.slave.setupExperiment(startTime=0.0, stopTime=stop_time)
+        fmu.slave.enterInitializationMode()
+
+
+def step_jacobi(gear: _Slave, deck: _Slave, time: np.ndarray, pass_deck_motion, record) -> None:
+    """Record the initial point, then step both FMUs over the points `time`, pass the deck's motion
+    and record after each step."""
+    record(0)
+    for k in range(len(time) - 1):
+        # Points are t_k = k·h, steps their differences (no accumulated rounding).
+        t, h = time[k], time[k + 1] - time[k]
+        for fmu in (gear, deck):
+            fmu.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        pass_deck_motion()
+        record(k + 1)
 
 
 def _co_simulate(
@@ -155,17 +202,9 @@ def _co_simulate(
     gear_in = gear.vr([g for _, g in DECK_TO_GEAR])
     recorded = gear.vr(GEAR_RECORDED)
 
-    def pass_deck_motion() -> None:
-        gear.slave.setReal(gear_in, [ROLL_SIGN * v for v in deck.slave.getReal(deck_out)])
-        if input_derivatives:
-            rates = deck.slave.getRealOutputDerivatives(deck_out, [1] * len(deck_out))
-            gear.slave.setRealInputDerivatives(gear_in, [1] * len(gear_in), [ROLL_SIGN * v for v in rates])
+    pass_deck_motion = deck_transfer(gear, deck, deck_out, gear_in, [ROLL_SIGN] * len(gear_in), input_derivatives)
 
-    # Initialization as libcosim does it: the deck (no inputs) first, then the gear with its
-    # parameters and the deck's initial motion set in initialization mode.
-    for fmu in (deck, gear):
-        fmu.slave.setupExperiment(startTime=0.0, stopTime=stop_time)
-        fmu.slave.enterInitializationMode()
+    enter_initialization(gear, deck, stop_time)
     if deck_parameters:
         deck.slave.setReal(deck.vr(list(deck_parameters)), [float(v) for v in deck_parameters.values()])
     deck.slave.exitInitializationMode()
@@ -181,14 +220,7 @@ def _co_simulate(
         rows[k, 0] = deck.slave.getReal(deck_out[:1])[0]
         rows[k, 1:] = gear.slave.getReal(recorded)
 
-    record(0)
-    for k in range(steps):
-        # Points are t_k = k·h, steps their differences (no accumulated rounding).
-        t, h = time[k], time[k + 1] - time[k]
-        for fmu in (gear, deck):
-            fmu.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        pass_deck_motion()
-        record(k + 1)
+    step_jacobi(gear, deck, time, pass_deck_motion, record)
     names = ("roll",) + GEAR_RECORDED
     return CouplingRun(time=time, series={n: rows[:, i] for i, n in enumerate(names)})
 

@@ -34,9 +34,7 @@ import argparse
 import dataclasses
 import math
 import os
-import shutil
 import sys
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -44,7 +42,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from deck_coupling import _Slave, default_fmu_dir  # noqa: E402
+from deck_coupling import _Slave, deck_transfer, default_fmu_dir, enter_initialization, gear_and_deck, step_jacobi  # noqa: E402
 
 # DeckMotion output -> FlexGearLanding input and the sign between them (docs/LANDING.md §2).
 DECK_TO_GEAR = (
@@ -167,34 +165,21 @@ def run_landing(
     fmu_dir = default_fmu_dir()
     landing_fmu = Path(landing_fmu or fmu_dir / "FlexGearLanding.fmu")
     deck_fmu = Path(deck_fmu or fmu_dir / "DeckMotion.fmu")
-    for path in (landing_fmu, deck_fmu):
-        if not path.is_file():
-            raise FileNotFoundError(f"{path} does not exist: build it with `cargo run --release -p build-fmu`")
-    workdir = tempfile.mkdtemp(prefix="deck-landing-")
-    try:
-        deck = _Slave(deck_fmu, "deck", workdir)
-        gear = _Slave(landing_fmu, "gear", workdir)
-        try:
-            deck_start = {"timeOffset": float(time_offset), **(deck_parameters or {})}
-            return _co_simulate(
-                gear,
-                deck,
-                stop_time,
-                step_size,
-                input_derivatives,
-                deck_start,
-                sea_state,
-                passive,
-                reference_source,
-                gear_parameters or {},
-                time_offset,
-            )
-        finally:
-            for fmu in (gear, deck):
-                fmu.slave.terminate()
-                fmu.slave.freeInstance()
-    finally:
-        shutil.rmtree(workdir, ignore_errors=True)
+    with gear_and_deck(landing_fmu, deck_fmu, "deck-landing-") as (gear, deck):
+        deck_start = {"timeOffset": float(time_offset), **(deck_parameters or {})}
+        return _co_simulate(
+            gear,
+            deck,
+            stop_time,
+            step_size,
+            input_derivatives,
+            deck_start,
+            sea_state,
+            passive,
+            reference_source,
+            gear_parameters or {},
+            time_offset,
+        )
 
 
 def _co_simulate(
@@ -212,23 +197,15 @@ def _co_simulate(
 ) -> LandingRun:
     deck_out = deck.vr([d for d, _, _ in DECK_TO_GEAR])
     gear_in = gear.vr([g for _, g, _ in DECK_TO_GEAR])
-    signs = np.array([s for _, _, s in DECK_TO_GEAR])
+    signs = [s for _, _, s in DECK_TO_GEAR]
     recorded = gear.vr(GEAR_RECORDED)
     booleans = gear.vr(GEAR_BOOLEANS)
     deck_recorded = deck.vr(DECK_RECORDED)
 
-    def pass_deck_motion() -> None:
-        # Multiplying by ±1 is exact: the gear gets the deck's values bit for bit, signed.
-        gear.slave.setReal(gear_in, list(signs * np.array(deck.slave.getReal(deck_out))))
-        if input_derivatives:
-            rates = deck.slave.getRealOutputDerivatives(deck_out, [1] * len(deck_out))
-            gear.slave.setRealInputDerivatives(gear_in, [1] * len(gear_in), list(signs * np.array(rates)))
+    pass_deck_motion = deck_transfer(gear, deck, deck_out, gear_in, signs, input_derivatives)
 
-    # Initialization as libcosim does it: the deck (no inputs) first, then the gear with its
-    # parameters and the deck's initial pose set in initialization mode, where the gear is placed.
-    for fmu in (deck, gear):
-        fmu.slave.setupExperiment(startTime=0.0, stopTime=stop_time)
-        fmu.slave.enterInitializationMode()
+    # The deck's initial pose is set in the gear's initialization mode, where the gear is placed.
+    enter_initialization(gear, deck, stop_time)
     deck.slave.setReal(deck.vr(list(deck_parameters)), [float(v) for v in deck_parameters.values()])
     if sea_state is not None:
         deck.slave.setInteger(deck.vr(["seaState"]), [int(sea_state)])
@@ -251,14 +228,7 @@ def _co_simulate(
         rows[k, n_real : n_real + n_bool] = gear.slave.getBoolean(booleans)
         rows[k, n_real + n_bool :] = deck.slave.getReal(deck_recorded)
 
-    record(0)
-    for k in range(steps):
-        # Points are t_k = k·h, steps their differences (no accumulated rounding).
-        t, h = time[k], time[k + 1] - time[k]
-        for fmu in (gear, deck):
-            fmu.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        pass_deck_motion()
-        record(k + 1)
+    step_jacobi(gear, deck, time, pass_deck_motion, record)
     names = GEAR_RECORDED + GEAR_BOOLEANS + DECK_RECORDED
     series = {n: rows[:, i] for i, n in enumerate(names)}
     return LandingRun(time=time, series=series, geometry=geometry, time_offset=time_offset, passive=passive)
