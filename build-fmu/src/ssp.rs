@@ -569,7 +569,19 @@ mod tests {
         assert_eq!(root.get("xmlns:ssd"), Some(SSD_NAMESPACE));
         assert_eq!(root.get("xmlns:ssc"), Some(SSC_NAMESPACE));
         assert_eq!(root.get("xmlns:ssv"), Some(SSV_NAMESPACE));
-        let components: Vec<_> = named(&all, "ssd:Component")
+        assert_components_experiment_and_connectors(&all, "resources/FlexGear.fmu", "60", 11);
+    }
+
+    /// The two components (the gear from `gear_source`, then DeckMotion), one
+    /// default experiment from 0 to `stop_time` as a child of the root, and
+    /// `connectors` connectors, each carrying its type: one ssc:Real each.
+    fn assert_components_experiment_and_connectors(
+        all: &[Element],
+        gear_source: &str,
+        stop_time: &str,
+        connectors: usize,
+    ) {
+        let components: Vec<_> = named(all, "ssd:Component")
             .iter()
             .map(|c| (c.get("name"), c.get("source"), c.get("type")))
             .collect();
@@ -577,19 +589,17 @@ mod tests {
         assert_eq!(
             components,
             [
-                (Some("gear"), Some("resources/FlexGear.fmu"), fmu),
+                (Some("gear"), Some(gear_source), fmu),
                 (Some("deck"), Some("resources/DeckMotion.fmu"), fmu)
             ]
         );
-        let experiment = named(&all, "ssd:DefaultExperiment");
+        let experiment = named(all, "ssd:DefaultExperiment");
         assert_eq!(experiment.len(), 1);
         assert_eq!(experiment[0].depth, 1, "a child of the root");
         assert_eq!(experiment[0].get("startTime"), Some("0"));
-        assert_eq!(experiment[0].get("stopTime"), Some("60"));
-        // Every connector carries its type: one ssc:Real each.
-        let connectors = named(&all, "ssd:Connector").len();
-        assert_eq!(connectors, 11);
-        assert_eq!(named(&all, "ssc:Real").len(), connectors);
+        assert_eq!(experiment[0].get("stopTime"), Some(stop_time));
+        assert_eq!(named(all, "ssd:Connector").len(), connectors);
+        assert_eq!(named(all, "ssc:Real").len(), connectors);
     }
 
     /// docs/DECK.md §1: the three roll quantities go from deck to gear with
@@ -775,27 +785,8 @@ mod tests {
         let all = elements(&FLEXGEAR_LANDING_ON_DECK.write_ssd().unwrap());
         assert_eq!(all[0].get("name"), Some("FlexGearLandingOnDeck"));
         assert_eq!(all[0].get("version"), Some("1.0"));
-        let components: Vec<_> = named(&all, "ssd:Component")
-            .iter()
-            .map(|c| (c.get("name"), c.get("source"), c.get("type")))
-            .collect();
-        let fmu = Some(FMU_TYPE);
-        assert_eq!(
-            components,
-            [
-                (Some("gear"), Some("resources/FlexGearLanding.fmu"), fmu),
-                (Some("deck"), Some("resources/DeckMotion.fmu"), fmu)
-            ]
-        );
-        let experiment = named(&all, "ssd:DefaultExperiment");
-        assert_eq!(experiment.len(), 1);
-        assert_eq!(experiment[0].depth, 1, "a child of the root");
-        assert_eq!(experiment[0].get("startTime"), Some("0"));
         // docs/LANDING.md §7: the landing model's default experiment is 0-5 s.
-        assert_eq!(experiment[0].get("stopTime"), Some("5"));
-        let connectors = named(&all, "ssd:Connector").len();
-        assert_eq!(connectors, 26);
-        assert_eq!(named(&all, "ssc:Real").len(), connectors);
+        assert_components_experiment_and_connectors(&all, "resources/FlexGearLanding.fmu", "5", 26);
     }
 
     /// docs/LANDING.md §2: `deck.x = sway`, `deck.y = -heave`, `deck.roll =
