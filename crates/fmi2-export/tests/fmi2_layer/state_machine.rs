@@ -51,6 +51,16 @@ fn session_in(state: &str) -> Session {
     s
 }
 
+/// `f` on the FMU state of a fresh initialized session (the donor), which is
+/// freed afterwards.
+fn with_donor_state<T>(f: impl FnOnce(&Session, fmi2FMUstate) -> T) -> T {
+    let donor = Session::initialized();
+    let (_, state) = donor.get_state();
+    let out = f(&donor, state);
+    donor.free_state(state);
+    out
+}
+
 /// Each instance function with a call that is legal apart from the state,
 /// and the states in which FMI 2.0.4 §4.2.4 allows it.
 fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
@@ -119,13 +129,7 @@ fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
         ),
         (
             "fmi2SetFMUstate",
-            |s| {
-                let donor = Session::initialized();
-                let (_, state) = donor.get_state();
-                let status = s.set_state(state);
-                donor.free_state(state);
-                status
-            },
+            |s| with_donor_state(|_, state| s.set_state(state)),
             LIVE,
         ),
         (
@@ -136,42 +140,34 @@ fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
         (
             "fmi2SerializedFMUstateSize",
             |s| {
-                let donor = Session::initialized();
-                let (_, state) = donor.get_state();
-                let mut size = 0;
-                let status =
-                    unsafe { e::serialized_fmu_state_size::<Probe>(s.c, state, &mut size) };
-                donor.free_state(state);
-                status
+                with_donor_state(|_, state| {
+                    let mut size = 0;
+                    unsafe { e::serialized_fmu_state_size::<Probe>(s.c, state, &mut size) }
+                })
             },
             LIVE,
         ),
         (
             "fmi2SerializeFMUstate",
             |s| {
-                let donor = Session::initialized();
-                let (_, state) = donor.get_state();
-                let mut bytes = donor.serialize(state);
-                let status = unsafe {
-                    e::serialize_fmu_state::<Probe>(
-                        s.c,
-                        state,
-                        bytes.as_mut_ptr().cast(),
-                        bytes.len(),
-                    )
-                };
-                donor.free_state(state);
-                status
+                with_donor_state(|donor, state| {
+                    let mut bytes = donor.serialize(state);
+                    unsafe {
+                        e::serialize_fmu_state::<Probe>(
+                            s.c,
+                            state,
+                            bytes.as_mut_ptr().cast(),
+                            bytes.len(),
+                        )
+                    }
+                })
             },
             LIVE,
         ),
         (
             "fmi2DeSerializeFMUstate",
             |s| {
-                let donor = Session::initialized();
-                let (_, state) = donor.get_state();
-                let bytes = donor.serialize(state);
-                donor.free_state(state);
+                let bytes = with_donor_state(|donor, state| donor.serialize(state));
                 let (status, mine) = s.deserialize(&bytes);
                 if !mine.is_null() {
                     s.free_state(mine);
