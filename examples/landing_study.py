@@ -861,15 +861,14 @@ def run_study(
     on_chunk: Callable[[int], None] | None = None,
     profile: bool = False,
 ) -> StudyResult:
-    """Run (or resume) the study in `out` on the Dask `client`; returns the sorted table.
+    """Run (or resume) the study in `out` on the Dask `client` (None: a local cluster with one
+    worker per core, for this call); returns the sorted table.
 
     `extras` maps a landing index to changes of that landing: design columns (e.g.
     `sea_state`) replace the sample's, other names are additional start values of the gear.
     Tests use it to force failures; it is part of the samples (and of the manifest), never of
     the worker.
     """
-    from distributed import as_completed
-
     settings.validate()
     out = Path(out)
     fmus = fmus if fmus is not None else read_fmus()
@@ -883,58 +882,74 @@ def run_study(
     todo = [i for i in range(settings.chunks) if i not in done]
     started = time.perf_counter()
     timings: list[dict] = []
-    bar = None
-    if todo:
-        if __name__ != "__main__":
-            # Imported (tests, or a user's script): send this module's code to the workers by
-            # value too, so that they need neither this file nor a shared file system.
-            import cloudpickle
-
-            cloudpickle.register_pickle_by_value(sys.modules[__name__])
-        client.register_plugin(plugin, name=plugin.name)
-        records = samples.to_dict("records")
-        futures = [
-            client.submit(
-                run_chunk,
-                index,
-                [records[i] for i in settings.chunk_range(index)],
-                settings,
-                plugin.name,
-                extras,
-                profile,
-                key=f"landing-chunk-{plugin.digest[:8]}-{settings.seed}-{index:05d}-{time.time_ns()}",
-                retries=TASK_RETRIES,
-                pure=False,
-            )
-            for index in todo
-        ]
-        if progress:
-            from tqdm import tqdm
-
-            already = sum(len(settings.chunk_range(i)) for i in done)
-            bar = tqdm(total=settings.landings, initial=already, unit="landing", dynamic_ncols=True, smoothing=0.1)
-        try:
-            for future in as_completed(futures):
-                index, frame, timing = future.result()
-                write_chunk(out, index, frame)
-                timings.append(timing)
-                future.release()
-                if bar is not None:
-                    bar.update(len(settings.chunk_range(index)))
-                if on_chunk is not None:
-                    on_chunk(index)
-        except BaseException:
-            # Interrupted (Ctrl-C, a failed chunk): stop the rest; the written chunks stay.
-            client.cancel(futures)
-            raise
-        finally:
-            if bar is not None:
-                bar.close()
+    own_cluster = None
+    if todo and client is None:
+        own_cluster, client = _local_client(os.cpu_count() or 1)
+    try:
+        if todo:
+            _run_chunks(client, plugin, settings, samples, todo, done, out, extras, profile, progress, on_chunk, timings)
+        workers = len(client.scheduler_info()["workers"]) if client is not None else 0
+    finally:
+        if own_cluster is not None:
+            client.close()
+            own_cluster.close()
     wall = time.perf_counter() - started
     table = assemble(out, settings, max_slide)
     write_atomically(out / "landings.parquet", _parquet_bytes(table))
-    workers = len(client.scheduler_info()["workers"]) if client is not None else 0
-    return StudyResult(table=table, wall_time=wall, timings=timings, skipped_landings=sum(len(settings.chunk_range(i)) for i in done), workers=workers)
+    return StudyResult(table=table, wall_time=wall, timings=timings,
+                       skipped_landings=sum(len(settings.chunk_range(i)) for i in done), workers=workers)
+
+
+def _run_chunks(client, plugin, settings, samples, todo, done, out, extras, profile, progress, on_chunk, timings):
+    """Submit the chunks still to do; write each as it arrives."""
+    from distributed import as_completed
+
+    bar = None
+    if __name__ != "__main__":
+        # Imported (tests, or a user's script): send this module's code to the workers by
+        # value too, so that they need neither this file nor a shared file system.
+        import cloudpickle
+
+        cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    client.register_plugin(plugin, name=plugin.name)
+    records = samples.to_dict("records")
+    futures = [
+        client.submit(
+            run_chunk,
+            index,
+            [records[i] for i in settings.chunk_range(index)],
+            settings,
+            plugin.name,
+            extras,
+            profile,
+            key=f"landing-chunk-{plugin.digest[:8]}-{settings.seed}-{index:05d}-{time.time_ns()}",
+            retries=TASK_RETRIES,
+            pure=False,
+        )
+        for index in todo
+    ]
+    if progress:
+        from tqdm import tqdm
+
+        already = sum(len(settings.chunk_range(i)) for i in done)
+        bar = tqdm(total=settings.landings, initial=already, unit="landing", dynamic_ncols=True, smoothing=0.1)
+    try:
+        for future in as_completed(futures):
+            index, frame, timing = future.result()
+            write_chunk(out, index, frame)
+            timings.append(timing)
+            future.release()
+            if bar is not None:
+                bar.update(len(settings.chunk_range(index)))
+            if on_chunk is not None:
+                on_chunk(index)
+    except BaseException:
+        # Interrupted (Ctrl-C, a failed chunk): stop the rest; the written chunks stay.
+        client.cancel(futures)
+        raise
+    finally:
+        if bar is not None:
+            bar.close()
 
 
 def _parquet_bytes(frame: pd.DataFrame) -> bytes:
@@ -1082,7 +1097,7 @@ def worst_landing(table: pd.DataFrame, max_slide: float) -> int | None:
     return int(active["landing"].iloc[int(np.argmax(badness.to_numpy()))])
 
 
-def record_landing(sample: dict, fmus: dict[str, bytes], settings: Settings, every: int = 10) -> dict:
+def record_landing(sample: dict, fmus: dict[str, bytes], settings: Settings, every: int = 1) -> dict:
     """Re-run one landing (both gears) on this machine, recording every `every`-th step."""
     workdir = tempfile.mkdtemp(prefix="landing-record-")
     try:
@@ -1113,7 +1128,22 @@ def record_landing(sample: dict, fmus: dict[str, bytes], settings: Settings, eve
         shutil.rmtree(workdir, ignore_errors=True)
 
 
-def plot_history(record: dict, sample: dict, path: Path) -> None:
+def outcome_text(table: pd.DataFrame, landing: int) -> str:
+    """One line per gear: what the table says of that landing."""
+    parts = []
+    for _, row in table[table["landing"] == landing].sort_values("active", ascending=False).iterrows():
+        gear = "active" if row["active"] else "passive"
+        if row["status"] != "ok":
+            parts.append(f"{gear}: {row['status']}")
+            continue
+        parts.append(
+            f"{gear}: {'TIPPED OVER (latched: roll > 60° or fuselage on the deck), ' if row['tipped_over'] else ''}stress ratio {row['max_stress_ratio']:.2f}, "
+            f"slide {1e3 * row['max_slide']:.0f} mm, settled roll error {math.degrees(row['settled_roll_error']):.2f}°"
+        )
+    return "\n".join(parts)
+
+
+def plot_history(record: dict, sample: dict, path: Path, outcome: str = "") -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -1127,9 +1157,10 @@ def plot_history(record: dict, sample: dict, path: Path) -> None:
         ("roll [deg]", [("deck.roll", None)] + [("fuselage.roll", a) for a in (True, False)], deg),
         ("leg stress ratio [-]", [("legR.stressRatio", a) for a in (True, False)] + [("legL.stressRatio", a) for a in (True, False)], 1.0),
         ("foot normal force [N]", [("footR.normalForce", a) for a in (True, False)] + [("footL.normalForce", a) for a in (True, False)], 1.0),
-        ("slide along the deck [mm]", [("landing.maxSlide", a) for a in (True, False)], 1e3),
+        ("slide so far [mm]", [("landing.maxSlide", a) for a in (True, False)], 1e3),
+        ("fuselage clearance [mm]", [("fuselage.deckClearance", a) for a in (True, False)], 1e3),
     ]
-    fig, axes = plt.subplots(len(panels), 1, figsize=(10, 10), sharex=True)
+    fig, axes = plt.subplots(len(panels), 1, figsize=(10, 12), sharex=True)
     for ax, (ylabel, curves, factor) in zip(axes, panels):
         for name, active in curves:
             if active is None:
@@ -1146,9 +1177,10 @@ def plot_history(record: dict, sample: dict, path: Path) -> None:
         ax.legend(fontsize=8, loc="upper right")
     axes[-1].set_xlabel("time [s]")
     fig.suptitle(
-        f"Worst landing #{sample['landing']}: sea state {sample['sea_state']}, seed {sample['sea_seed']}, "
+        f"Worst landing #{int(sample['landing'])}: sea state {int(sample['sea_state'])}, seed {int(sample['sea_seed'])}, "
         f"window at {sample['time_offset']:.0f} s, sink {sample['sink_rate']:.2f} m/s, "
-        f"drift {sample['lateral_velocity']:+.2f} m/s, roll {deg * sample['initial_roll']:+.1f}°",
+        f"drift {sample['lateral_velocity']:+.2f} m/s, roll {deg * sample['initial_roll']:+.1f}°"
+        + (f"\n{outcome}" if outcome else ""),
         fontsize=10,
     )
     fig.tight_layout()
@@ -1337,7 +1369,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if worst is not None:
             sample = design(settings.landings, settings.seed).iloc[worst].to_dict()
             record = record_landing(sample, fmus, settings)
-            plot_history(record, sample, args.out / "worst_landing.png")
+            plot_history(record, sample, args.out / "worst_landing.png", outcome_text(table, worst))
             written.append("worst_landing.png")
         print(f"wrote {', '.join(str(args.out / name) for name in written)}")
     return 0
