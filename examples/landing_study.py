@@ -1174,7 +1174,8 @@ def plot_history(record: dict, sample: dict, path: Path, outcome: str = "") -> N
                     label=f"{name}, {label.split(' ')[0]}")
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="upper right")
+        if ax.lines:
+            ax.legend(fontsize=8, loc="upper right")
     axes[-1].set_xlabel("time [s]")
     fig.suptitle(
         f"Worst landing #{int(sample['landing'])}: sea state {int(sample['sea_state'])}, seed {int(sample['sea_seed'])}, "

@@ -270,7 +270,8 @@ def test_summary_and_figures_from_a_synthetic_table(tmp_path):
     record = {"time": t, "deck.roll": 0.05 * np.sin(t)}
     for active in (True, False):
         record[active] = {"fuselage.roll": 0.01 * np.sin(t), "legR.stressRatio": 0.3 + 0 * t, "legL.stressRatio": 0.2 + 0 * t,
-                          "footR.normalForce": 100 + 0 * t, "footL.normalForce": 90 + 0 * t, "landing.maxSlide": 0.001 * t}
+                          "footR.normalForce": 100 + 0 * t, "footL.normalForce": 90 + 0 * t, "landing.maxSlide": 0.001 * t,
+                          "fuselage.deckClearance": 0.1 + 0 * t}
     ls.plot_history(record, ls.design(1, 1).iloc[0].to_dict(), tmp_path / "history.png")
     for name in ("success.png", "distributions.png", "history.png"):
         assert (tmp_path / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
