@@ -784,7 +784,9 @@ def prepare_directory(out: Path, wanted: dict) -> None:
         except (OSError, ValueError) as e:
             raise StudyError(f"{path} is not a study manifest ({e}); use another --out or remove it") from None
         differences = [
-            f"{key}: {found.get(key)!r} there, {value!r} now" for key, value in wanted.items() if found.get(key) != value
+            f"{key}: {found.get(key)!r} there, {wanted.get(key)!r} now"
+            for key in [*wanted, *(k for k in found if k not in wanted)]
+            if found.get(key) != wanted.get(key)
         ]
         if differences:
             raise StudyError(

@@ -198,6 +198,8 @@ def test_directory_refuses_other_settings(tmp_path):
         ls.prepare_directory(tmp_path, ls.manifest(ls.Settings(landings=10, seed=2, chunk=3), "abc"))
     with pytest.raises(ls.StudyError, match="fmus"):
         ls.prepare_directory(tmp_path, ls.manifest(settings, "other FMUs"))
+    with pytest.raises(ls.StudyError, match="extras"):
+        ls.prepare_directory(tmp_path, {**ls.manifest(settings, "abc"), "extras": {"2": {"fuselage.mass": -1.0}}})
     assert json.loads((tmp_path / "study.json").read_text())["seed"] == 1
 
 
