@@ -198,8 +198,10 @@ def test_directory_refuses_other_settings(tmp_path):
         ls.prepare_directory(tmp_path, ls.manifest(ls.Settings(landings=10, seed=2, chunk=3), "abc"))
     with pytest.raises(ls.StudyError, match="fmus"):
         ls.prepare_directory(tmp_path, ls.manifest(settings, "other FMUs"))
-    with pytest.raises(ls.StudyError, match="extras"):
-        ls.prepare_directory(tmp_path, {**ls.manifest(settings, "abc"), "extras": {"2": {"fuselage.mass": -1.0}}})
+    with_extras = tmp_path / "with-extras"
+    ls.prepare_directory(with_extras, {**ls.manifest(settings, "abc"), "extras": {"2": {"fuselage.mass": -1.0}}})
+    with pytest.raises(ls.StudyError, match="extras"):  # a key the new settings lack counts too
+        ls.prepare_directory(with_extras, ls.manifest(settings, "abc"))
     assert json.loads((tmp_path / "study.json").read_text())["seed"] == 1
 
 
