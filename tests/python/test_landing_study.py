@@ -198,6 +198,10 @@ def test_directory_refuses_other_settings(tmp_path):
         ls.prepare_directory(tmp_path, ls.manifest(ls.Settings(landings=10, seed=2, chunk=3), "abc"))
     with pytest.raises(ls.StudyError, match="fmus"):
         ls.prepare_directory(tmp_path, ls.manifest(settings, "other FMUs"))
+    with_extras = tmp_path / "with-extras"
+    ls.prepare_directory(with_extras, {**ls.manifest(settings, "abc"), "extras": {"2": {"fuselage.mass": -1.0}}})
+    with pytest.raises(ls.StudyError, match="extras"):  # a key the new settings lack counts too
+        ls.prepare_directory(with_extras, ls.manifest(settings, "abc"))
     assert json.loads((tmp_path / "study.json").read_text())["seed"] == 1
 
 
@@ -270,7 +274,8 @@ def test_summary_and_figures_from_a_synthetic_table(tmp_path):
     record = {"time": t, "deck.roll": 0.05 * np.sin(t)}
     for active in (True, False):
         record[active] = {"fuselage.roll": 0.01 * np.sin(t), "legR.stressRatio": 0.3 + 0 * t, "legL.stressRatio": 0.2 + 0 * t,
-                          "footR.normalForce": 100 + 0 * t, "footL.normalForce": 90 + 0 * t, "landing.maxSlide": 0.001 * t}
+                          "footR.normalForce": 100 + 0 * t, "footL.normalForce": 90 + 0 * t, "landing.maxSlide": 0.001 * t,
+                          "fuselage.deckClearance": 0.1 + 0 * t}
     ls.plot_history(record, ls.design(1, 1).iloc[0].to_dict(), tmp_path / "history.png")
     for name in ("success.png", "distributions.png", "history.png"):
         assert (tmp_path / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
