@@ -291,10 +291,7 @@ class _Instance:
 
         self.unzipdir = unzipdir
         self.name = name
-        # Not validated here: checking the description is the FMU's own tests' job, and
-        # FlexGearLanding's first description declares its Boolean outputs "continuous"
-        # (FMI 2.0 wants them discrete), which fmpy's validation refuses.
-        self.description = read_model_description(unzipdir, validate=False)
+        self.description = read_model_description(unzipdir)
         self.model = self.description.coSimulation.modelIdentifier
         self.variables = {v.name: v for v in self.description.modelVariables}
         self.slave = None
