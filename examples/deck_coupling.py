@@ -38,6 +38,7 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
@@ -145,7 +146,13 @@ def gear_and_deck(gear_fmu: Path, deck_fmu: Path, workdir_prefix: str) -> Iterat
             yield gear, deck
         finally:
             for fmu in (gear, deck):
-                fmu.slave.terminate()
+                # fmi2Terminate is allowed only once initialized; after a refused parameter
+                # the instance may still be in initialization mode or in error, where the
+                # standard allows only freeing it. The refusal itself is what propagates.
+                try:
+                    fmu.slave.terminate()
+                except FMICallException:
+                    pass
                 fmu.slave.freeInstance()
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
