@@ -372,3 +372,72 @@ fn reference_sources_give_level_sinusoid_deck_and_input() {
         }
     }
 }
+
+/// Agreement of the plant's Jacobian (`linearization.rs`: forward
+/// differences of the residual `Q - M a₀`, solved with `M`'s factor) with
+/// central differences of the whole right-hand side, per entry, relative
+/// to the largest entry of its row plus 1: the forward differences'
+/// truncation error `δ |f''|/2` with `δ ≈ 1.5e-8` against accelerations
+/// whose second derivatives reach 1e4 per unit at random poses, and the
+/// central differences' rounding; a wrong term (a missing `∂M/∂q a₀`,
+/// a sign) is off by its whole size.
+const JACOBIAN_TOL: f64 = 1e-4;
+
+/// Row `i` of `a` and `b` agree to `JACOBIAN_TOL` of the row's size.
+fn assert_rows_agree(analytic: &DMatrix<f64>, numeric: &DMatrix<f64>, what: &str) {
+    for i in 0..analytic.nrows() {
+        let scale = 1.0 + numeric.row(i).amax();
+        let worst = (analytic.row(i) - numeric.row(i)).amax();
+        assert!(
+            worst < JACOBIAN_TOL * scale,
+            "{what}: row {i} off by {worst:e} (row size {scale:e})"
+        );
+    }
+}
+
+#[test]
+fn jacobian_and_time_derivative_agree_with_central_differences() {
+    let mut rng = Random::new(11);
+    for params in chains().map(|p| LandingParams {
+        friction: everything_on().friction,
+        vehicle: everything_on().vehicle,
+        ..p
+    }) {
+        for hold_fuselage in [false, true] {
+            let params = LandingParams {
+                hold_fuselage,
+                ..params
+            };
+            let mut plant = LandingPlant::new(&params).unwrap();
+            moving_inputs(&mut plant);
+            let t = 0.05;
+            let n = plant.layout.dimension();
+            for sample in 0..SAMPLES / 4 {
+                let mut y = random_state(&plant, &mut rng);
+                // Alternately 0.5 mm into the deck (contact, friction) and clear.
+                let depth = if sample % 2 == 0 { 5e-4 } else { -0.05 };
+                press(&mut plant, t, &mut y, depth);
+                let mut f = vec![0.0; n];
+                plant.rhs(t, &y, &mut f).unwrap();
+                let mut analytic = vec![0.0; n * n];
+                assert!(plant.jacobian(t, &y, &mut analytic).unwrap());
+                let analytic = DMatrix::from_row_slice(n, n, &analytic);
+                let numeric = landing_support::jacobian(&mut plant, t, &y);
+                assert_rows_agree(&analytic, &numeric, "∂f/∂y");
+
+                let mut dfdt = vec![0.0; n];
+                assert!(plant.time_derivative(t, &y, &mut dfdt).unwrap());
+                let h = 1e-7;
+                let (mut plus, mut minus) = (vec![0.0; n], vec![0.0; n]);
+                plant.rhs(t + h, &y, &mut plus).unwrap();
+                plant.rhs(t - h, &y, &mut minus).unwrap();
+                let numeric = DMatrix::from_iterator(
+                    n,
+                    1,
+                    plus.iter().zip(&minus).map(|(p, m)| (p - m) / (2.0 * h)),
+                );
+                assert_rows_agree(&DMatrix::from_column_slice(n, 1, &dfdt), &numeric, "∂f/∂t");
+            }
+        }
+    }
+}

@@ -191,47 +191,91 @@ impl Dynamics {
 
     /// Solves `M q̈ = Q` for the coordinates `first..n` (the others are
     /// locked: their `q̈` is set to 0), leaving `q̈` in
-    /// [`Dynamics::generalized`].
+    /// [`Dynamics::generalized`] and the Cholesky factor of `M` in the lower
+    /// triangle of [`Dynamics::mass_matrix`] (for [`Dynamics::solve_factored`]).
     pub fn solve(&mut self, first: usize) -> Result<(), NotPositiveDefinite> {
+        self.factorize(first)?;
+        let mut b = std::mem::take(&mut self.generalized);
+        self.solve_factored(first, &mut b);
+        self.generalized = b;
+        Ok(())
+    }
+
+    /// The in-place Cholesky factorization `M = L Lᵀ` of the block
+    /// `first..n`, `L` in the lower triangle (row-major); each column
+    /// divides by its pivot once and multiplies by the reciprocal after.
+    fn factorize(&mut self, first: usize) -> Result<(), NotPositiveDefinite> {
         let n = self.n;
-        let (a, b) = (&mut self.mass_matrix, &mut self.generalized);
-        b[..first].fill(0.0);
-        // Cholesky M = L Lᵀ, L in the lower triangle (row-major).
+        let a = &mut self.mass_matrix;
         for j in first..n {
-            let mut diagonal = a[j * n + j];
-            for k in first..j {
-                diagonal -= a[j * n + k] * a[j * n + k];
-            }
+            let row_j = &mut a[j * n..(j + 1) * n];
+            let diagonal = row_j[j] - dot(&row_j[first..j], &row_j[first..j]);
             if diagonal <= 0.0 || !diagonal.is_finite() {
                 return Err(NotPositiveDefinite);
             }
             let pivot = diagonal.sqrt();
-            a[j * n + j] = pivot;
+            row_j[j] = pivot;
+            let reciprocal = 1.0 / pivot;
             for i in j + 1..n {
-                let mut value = a[i * n + j];
-                for k in first..j {
-                    value -= a[i * n + k] * a[j * n + k];
-                }
-                a[i * n + j] = value / pivot;
+                let (upper, lower) = a.split_at_mut(i * n);
+                let row_j = &upper[j * n..(j + 1) * n];
+                let row_i = &mut lower[..n];
+                row_i[j] = (row_i[j] - dot(&row_i[first..j], &row_j[first..j])) * reciprocal;
             }
-        }
-        // L y = Q, then Lᵀ q̈ = y.
-        for i in first..n {
-            let mut value = b[i];
-            for k in first..i {
-                value -= a[i * n + k] * b[k];
-            }
-            b[i] = value / a[i * n + i];
-        }
-        for i in (first..n).rev() {
-            let mut value = b[i];
-            for k in i + 1..n {
-                value -= a[k * n + i] * b[k];
-            }
-            b[i] = value / a[i * n + i];
         }
         Ok(())
     }
+
+    /// Solves `M x = b` for the coordinates `first..n` with the factor of
+    /// the last [`Dynamics::solve`] (`b[..first]` is set to 0): `L w = b`,
+    /// then `Lᵀ x = w`, O(n²).
+    pub fn solve_factored(&self, first: usize, b: &mut [f64]) {
+        self.solve_factored_rows(first, b, 1);
+    }
+
+    /// Solves `M X = B` for `width` right-hand sides at once: `B` is
+    /// row-major `n × width` (row `i` at `i * width`), overwritten by `X`;
+    /// rows `..first` are set to 0. Each substitution updates whole rows,
+    /// which vectorizes over the right-hand sides.
+    pub fn solve_factored_rows(&self, first: usize, b: &mut [f64], width: usize) {
+        let n = self.n;
+        let a = &self.mass_matrix;
+        b[..first * width].fill(0.0);
+        for i in first..n {
+            let (done, rest) = b.split_at_mut(i * width);
+            let row = &mut rest[..width];
+            for k in first..i {
+                axpy(-a[i * n + k], &done[k * width..(k + 1) * width], row);
+            }
+            let reciprocal = 1.0 / a[i * n + i];
+            row.iter_mut().for_each(|x| *x *= reciprocal);
+        }
+        for i in (first..n).rev() {
+            let (head, done) = b.split_at_mut((i + 1) * width);
+            let row = &mut head[i * width..];
+            for k in i + 1..n {
+                axpy(
+                    -a[k * n + i],
+                    &done[(k - i - 1) * width..(k - i) * width],
+                    row,
+                );
+            }
+            let reciprocal = 1.0 / a[i * n + i];
+            row.iter_mut().for_each(|x| *x *= reciprocal);
+        }
+    }
+}
+
+/// `y += alpha x`.
+fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += alpha * xi;
+    }
+}
+
+/// `a·b` of two equally long slices.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 fn add_body(set: &mut MassMoments, body: &Body) {

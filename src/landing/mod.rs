@@ -14,6 +14,7 @@
 //! | [`control`] | reference sources, engagement, the PD law (§4) |
 //! | [`gains`] | the default gains and how they were chosen |
 //! | [`plant`] | the right-hand side for the stiff integrator |
+//! | `linearization` | its Jacobian, from the residual of the equations of motion |
 //! | [`start`] | the initial state (§5) |
 //! | [`outputs`] | the outputs (§6) |
 //! | [`metrics`] | the landing metrics held over the run (§6) |
@@ -35,6 +36,7 @@ pub mod dynamics;
 pub mod gains;
 pub mod inputs;
 pub mod kinematics;
+mod linearization;
 pub mod metrics;
 pub mod outputs;
 pub mod params;

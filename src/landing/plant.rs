@@ -32,6 +32,7 @@ use super::control::{gear_inertia, Controller, Levelling};
 use super::dynamics::{Dynamics, NotPositiveDefinite};
 use super::inputs::LandingInputs;
 use super::kinematics::{Kinematics, Mount, FUSELAGE_COORDINATES, ROLL, X, Y};
+use super::linearization::{Linearization, RATES};
 use super::metrics::LandingMetrics;
 use super::params::{Engage, LandingParams};
 use crate::model::leg::{rotate_quarter, LegTerms, Section, Side};
@@ -140,8 +141,9 @@ pub struct LandingPlant {
     pub metrics: LandingMetrics,
     mounts: [Mount; 2],
     kinematics: Kinematics,
-    dynamics: Dynamics,
+    pub(super) dynamics: Dynamics,
     evaluation: Evaluation,
+    pub(super) linearization: Linearization,
 }
 
 impl LandingPlant {
@@ -160,6 +162,9 @@ impl LandingPlant {
             params.foot.mass,
         );
         let dynamics = Dynamics::new(&kinematics);
+        let layout = Layout {
+            coordinates: dynamics.dimension(),
+        };
         let controller = Controller {
             gains: params.controller,
             activation: params.activation,
@@ -174,9 +179,8 @@ impl LandingPlant {
         Ok(LandingPlant {
             params: *params,
             total_mass: params.fuselage.mass + 2.0 * (section.mass() + params.foot.mass),
-            layout: Layout {
-                coordinates: dynamics.dimension(),
-            },
+            layout,
+            linearization: Linearization::new(layout.coordinates, layout.dimension()),
             section,
             controller,
             inputs: LandingInputs::default(),
@@ -202,7 +206,7 @@ impl LandingPlant {
     }
 
     /// The first coordinate that moves: 0, or 3 with the fuselage held.
-    fn first_free(&self) -> usize {
+    pub(super) fn first_free(&self) -> usize {
         if self.params.hold_fuselage {
             FUSELAGE_COORDINATES
         } else {
@@ -250,6 +254,7 @@ impl LandingPlant {
 
     /// `M(q)` at the state `y` (row-major `n × n`).
     pub fn mass_matrix(&mut self, y: &[f64]) -> &[f64] {
+        self.linearization.forget();
         self.update_kinematics(y);
         self.dynamics.assemble_mass_matrix(&self.kinematics);
         &self.dynamics.mass_matrix
@@ -258,24 +263,57 @@ impl LandingPlant {
     /// Evaluates everything at `(t, y)`: the kinematics, the contacts, the
     /// command, the wrenches, `M`, `Q` and `q̈`.
     pub fn evaluate(&mut self, t: f64, y: &[f64]) -> Result<(), LandingError> {
-        self.assemble(t, y);
+        self.assemble(t, y, None);
         let first = self.first_free();
         self.dynamics
             .solve(first)
-            .map_err(|NotPositiveDefinite| LandingError::MassNotPositiveDefinite { time: t })
+            .map_err(|NotPositiveDefinite| LandingError::MassNotPositiveDefinite { time: t })?;
+        let rates = self.rates();
+        self.linearization
+            .hold(t, y, &self.dynamics.generalized, rates);
+        Ok(())
     }
 
     /// The generalized forces `Q(t, y)` (everything of
     /// [`LandingPlant::evaluate`] but the solve): what statics set to zero.
     pub fn generalized_forces(&mut self, t: f64, y: &[f64]) -> &[f64] {
-        self.assemble(t, y);
+        self.assemble(t, y, None);
         &self.dynamics.generalized
     }
 
-    /// The kinematics, contacts, command, wrenches, `Q` and `M` at `(t, y)`.
-    fn assemble(&mut self, t: f64, y: &[f64]) {
+    /// The residual `r = Q(t, y) - M(q) a` of the equations of motion for
+    /// the accelerations `a` (the bodies' d'Alembert forces taken with
+    /// `q̈ = a`; `M` is neither assembled nor touched) into
+    /// `dynamics.generalized`, and `ż_R, ż_L, Ė_diss, Ė_in` at `(t, y)`.
+    pub(super) fn residual(&mut self, t: f64, y: &[f64], a: &[f64]) -> [f64; RATES] {
+        self.assemble(t, y, Some(a));
+        self.rates()
+    }
+
+    /// `ż_R, ż_L, Ė_diss, Ė_in` of the last evaluation.
+    fn rates(&self) -> [f64; RATES] {
+        let e = &self.evaluation;
+        [
+            e.feet[0].bristle_rate,
+            e.feet[1].bristle_rate,
+            e.dissipation,
+            e.input_power,
+        ]
+    }
+
+    /// The kinematics, contacts, command, wrenches and `Q` at `(t, y)`, and
+    /// `M` there. With `accelerations`, the bodies move with `q̈ = a`
+    /// instead of `q̈ = 0` (their d'Alembert forces and couples then hold
+    /// `-M a`) and `M` is left as it was.
+    fn assemble(&mut self, t: f64, y: &[f64], accelerations: Option<&[f64]>) {
         let layout = self.layout;
-        self.update_kinematics(y);
+        self.kinematics.update(
+            &self.mounts,
+            &self.chain,
+            &y[layout.q()],
+            &y[layout.qd()],
+            accelerations,
+        );
         let (q, qd) = (&y[layout.q()], &y[layout.qd()]);
         let p = &self.params;
         let centre = Vector2::new(q[X], q[Y]);
@@ -305,7 +343,7 @@ impl LandingPlant {
         for (b, body) in self.kinematics.bodies.iter().enumerate() {
             dynamics.forces[b] =
                 -body.mass * (body.centre.acceleration + Vector2::new(0.0, p.gravity));
-            dynamics.torques[b] = 0.0;
+            dynamics.torques[b] = -body.inertia * body.angular_acceleration;
         }
         dynamics.forces[0] += thrust_force + Vector2::new(lateral_force, 0.0);
         dynamics.torques[0] = vehicle_torque - 2.0 * tip_moment;
@@ -326,7 +364,10 @@ impl LandingPlant {
                 belt_rate += rate;
             }
         }
-        dynamics.assemble_mass_matrix(&self.kinematics);
+        if accelerations.is_none() {
+            self.linearization.forget();
+            dynamics.assemble_mass_matrix(&self.kinematics);
+        }
         let velocity = Vector2::new(qd[X], qd[Y]);
         self.evaluation = Evaluation {
             deck,
@@ -383,13 +424,35 @@ impl StiffSystem for LandingPlant {
         let layout = self.layout;
         dy[layout.q()].copy_from_slice(&y[layout.qd()]);
         dy[layout.qd()].copy_from_slice(&self.dynamics.generalized);
-        let e = &self.evaluation;
-        for leg in 0..2 {
-            dy[layout.bristle(leg)] = e.feet[leg].bristle_rate;
-        }
-        dy[layout.dissipated()] = e.dissipation;
-        dy[layout.input()] = e.input_power;
+        dy[2 * layout.coordinates..].copy_from_slice(&self.rates());
         Ok(())
+    }
+
+    /// Analytic in its structure, differenced in its forces:
+    /// `linearization.rs`.
+    fn jacobian(&mut self, t: f64, y: &[f64], jacobian: &mut [f64]) -> Result<bool, LandingError> {
+        self.linearize(t, y, jacobian)?;
+        Ok(true)
+    }
+
+    fn time_derivative(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        dfdt: &mut [f64],
+    ) -> Result<bool, LandingError> {
+        self.linearize_in_time(t, y, dfdt)?;
+        Ok(true)
+    }
+
+    /// `q̇ = v`: the iteration matrix is solved in reduced form.
+    fn second_order_coordinates(&self) -> usize {
+        self.layout.coordinates
+    }
+
+    /// `E_diss` and `E_in`.
+    fn quadrature_states(&self) -> usize {
+        2
     }
 
     /// The bristle states get `solver.absoluteTolerance` scaled to their

@@ -220,12 +220,13 @@ fn undamped_stiff_oscillator_follows_its_slow_mode_with_long_steps() {
     }
 }
 
-/// The damped oscillator with the dissipated energy as a fifth state, a
-/// quadrature (as the landing's `energy.dissipated`), declared as such or
-/// not.
+/// The two-mass oscillator with its dissipated energy as a fifth state,
+/// `Ė = β v·K v`, and which structure it declares: the quadrature, and
+/// the second-order form `ẋ = v` of its first four states.
 struct WithDissipation {
     oscillator: TwoMass,
-    declared: bool,
+    quadrature: bool,
+    second_order: bool,
 }
 
 impl StiffSystem for WithDissipation {
@@ -239,23 +240,37 @@ impl StiffSystem for WithDissipation {
         Ok(())
     }
     fn quadrature_states(&self) -> usize {
-        usize::from(self.declared)
+        usize::from(self.quadrature)
+    }
+    fn second_order_coordinates(&self) -> usize {
+        if self.second_order {
+            2
+        } else {
+            0
+        }
     }
 }
 
 /// Energy balance `E(t) + E_dissipated(t) = E(0)` over 5 s, relative to
 /// `E(0)`: measured 2.7e-9 at 1e-8 (0.27 tolerances); 10 tolerances bound it.
 const ENERGY_BALANCE_FACTOR: f64 = 10.0;
+/// Agreement of the runs with and without declared structure, relative to
+/// the state's size: the reduced iteration matrix (`iteration.rs`) solves
+/// the same linear systems with its arithmetic in another order, so the
+/// runs differ by rounding alone, carried through the steps (measured
+/// 1.5e-12 and 3.9e-12); a wrong reduction errs by the tolerance or more.
+const STRUCTURE_AGREEMENT: f64 = 1e-10;
 
 #[test]
-fn quadrature_states_are_integrated_alike_with_fewer_right_hand_sides() {
+fn declared_structure_changes_only_rounding_and_saves_right_hand_sides() {
     let tolerance = 1e-8;
     let oscillator = TwoMass::landing_like(TwoMass::BETA);
     let mut runs = Vec::new();
-    for declared in [false, true] {
+    for (quadrature, second_order) in [(false, false), (true, false), (true, true)] {
         let mut system = WithDissipation {
             oscillator,
-            declared,
+            quadrature,
+            second_order,
         };
         let mut rodas = integrator(&system, tolerance);
         let (mut t, mut y) = (0.0, [0.01, 0.012, 0.0, 0.5, 0.0]);
@@ -268,11 +283,20 @@ fn quadrature_states_are_integrated_alike_with_fewer_right_hand_sides() {
         );
         runs.push((y, rodas.stats()));
     }
-    let ((plain, plain_stats), (declared, declared_stats)) = (runs[0], runs[1]);
-    // The skipped column is exactly zero when differenced, so nothing changes…
-    assert_eq!(plain.map(f64::to_bits), declared.map(f64::to_bits));
+    let (plain, plain_stats) = runs[0];
+    let size = plain.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for (y, _) in &runs[1..] {
+        let worst = y
+            .iter()
+            .zip(&plain)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(worst < STRUCTURE_AGREEMENT * size, "{y:?} vs {plain:?}");
+    }
+    // The same steps, with one right-hand side less per Jacobian for the
+    // skipped zero column.
+    let declared_stats = runs[1].1;
     assert_eq!(plain_stats.accepted_steps, declared_stats.accepted_steps);
-    // …but one right-hand side per Jacobian.
+    assert_eq!(plain_stats.rejected_steps, declared_stats.rejected_steps);
     assert_eq!(
         plain_stats.rhs_evaluations - declared_stats.rhs_evaluations,
         declared_stats.finite_difference_jacobians

@@ -13,10 +13,13 @@
 //! `P A = L U`, `L` unit lower triangular stored below the diagonal, `U` on
 //! and above it, the interchange of step `k` in `pivots[k]`.
 
-/// `P A = L U` of an `n × n` matrix, row-major.
+/// `P A = L U` of an `n × n` matrix, row-major, in a buffer with room for
+/// up to `capacity × capacity`.
 #[derive(Clone, Debug)]
 pub(crate) struct Lu {
+    /// The size of the matrix factorized now.
     n: usize,
+    capacity: usize,
     /// `L` (strictly lower part, unit diagonal implied) and `U`.
     factors: Vec<f64>,
     /// Row `k` was interchanged with row `pivots[k] ≥ k` at step `k`.
@@ -32,14 +35,30 @@ impl Lu {
     pub(crate) fn new(n: usize) -> Self {
         Lu {
             n,
+            capacity: n,
             factors: vec![0.0; n * n],
             pivots: vec![0; n],
         }
     }
 
+    /// Factorizes `n × n` matrices from now on (`n` at most the capacity
+    /// of [`Lu::new`]; nothing is allocated).
+    ///
+    /// # Panics
+    ///
+    /// If `n` exceeds the capacity.
+    pub(crate) fn set_size(&mut self, n: usize) {
+        assert!(
+            n <= self.capacity,
+            "LU of size {n} in room for {}",
+            self.capacity
+        );
+        self.n = n;
+    }
+
     /// The buffer the matrix to factorize is written into (row-major).
     pub(crate) fn matrix_mut(&mut self) -> &mut [f64] {
-        &mut self.factors
+        &mut self.factors[..self.n * self.n]
     }
 
     /// Factorizes the matrix in [`Lu::matrix_mut`] in place.

@@ -135,6 +135,7 @@
 //! integrator.restore(memory);
 //! ```
 
+mod iteration;
 mod lu;
 mod rodas4;
 mod tableau;
@@ -191,6 +192,17 @@ pub trait StiffSystem {
     /// skip them (one right-hand side each per step); they are still
     /// integrated and error-controlled like any state.
     fn quadrature_states(&self) -> usize {
+        0
+    }
+
+    /// How many of the first states are coordinates `q` whose derivatives
+    /// are the next as many states, exactly: `y'[..k] = y[k..2k]` (default
+    /// 0). A mechanical system in first-order form declares its `k`
+    /// coordinates; the rows `..k` of its Jacobian are then taken to be
+    /// `[0, I, 0]` (not read), and each step factorizes a matrix of
+    /// `n − k − m` rows instead of `n` (`m` the quadratures; see
+    /// `iteration.rs`). Read once at the start of every advance.
+    fn second_order_coordinates(&self) -> usize {
         0
     }
 

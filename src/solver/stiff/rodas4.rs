@@ -2,7 +2,7 @@
 //! (the method and the choice are in [`crate::solver::stiff`], the
 //! coefficients in `tableau.rs`).
 
-use super::lu::Lu;
+use super::iteration::IterationMatrix;
 use super::tableau::{A, ALPHA, C, DENSE, GAMMA, GAMMA_SUM, M, STAGES};
 use super::{AcceptedStep, StiffSystem};
 use crate::solver::{SolverError, Tolerances};
@@ -140,7 +140,7 @@ struct Work {
     /// The tolerances per component.
     scales: Scales,
     /// `I/(hγ) − J` and its factors.
-    lu: Lu,
+    iteration: IterationMatrix,
     /// The last accepted step: its start, end, and dense-output vectors.
     step_start: Vec<f64>,
     step_end: Vec<f64>,
@@ -193,7 +193,7 @@ impl Rodas4 {
                     absolute: vec![0.0; n],
                     relative: vec![0.0; n],
                 },
-                lu: Lu::new(n),
+                iteration: IterationMatrix::new(n),
                 step_start: vec![0.0; n],
                 step_end: vec![0.0; n],
                 dense: [vec![0.0; n], vec![0.0; n]],
@@ -426,6 +426,7 @@ impl Rodas4 {
     /// Jacobians are re-evaluated (the caller may have changed the state or
     /// the system's inputs since the last call).
     fn prepare<S: StiffSystem>(&mut self, system: &S) {
+        self.work.iteration.adopt_structure(system);
         let scales = &mut self.work.scales;
         system.absolute_tolerance_factors(&mut scales.absolute);
         system.relative_tolerance_factors(&mut scales.relative);
@@ -530,16 +531,8 @@ impl Rodas4 {
         let n = self.n;
         let work = &mut self.work;
         let stats = &mut self.memory.stats;
-        let diagonal = 1.0 / (h * GAMMA);
-        let matrix = work.lu.matrix_mut();
-        for (m, j) in matrix.iter_mut().zip(&work.jacobian) {
-            *m = -j;
-        }
-        for i in 0..n {
-            matrix[i * n + i] += diagonal;
-        }
         stats.lu_factorizations += 1;
-        if work.lu.factorize().is_err() {
+        if work.iteration.factorize(&work.jacobian, h * GAMMA).is_err() {
             return Ok(Attempt::Singular);
         }
         for i in 0..STAGES {
@@ -560,7 +553,7 @@ impl Rodas4 {
             if GAMMA_SUM[i] != 0.0 {
                 axpy(GAMMA_SUM[i] * h, &work.ft, u_i);
             }
-            work.lu.solve(u_i);
+            work.iteration.solve(&work.jacobian, u_i);
         }
         work.candidate.copy_from_slice(y);
         for (m, u) in M.iter().zip(work.stages.chunks_exact(n)) {
