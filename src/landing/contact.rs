@@ -34,7 +34,7 @@ use crate::model::leg::rotate_quarter;
 use nalgebra::Vector2;
 
 /// The deck line at one instant.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Deck {
     /// `D` \[m\]: the landing spot.
     pub origin: Vector2<f64>,
@@ -44,17 +44,39 @@ pub struct Deck {
     pub roll: f64,
     /// `φ̇` \[rad/s\].
     pub roll_rate: f64,
+    /// `τ̂ = (cos φ, sin φ)`, kept with `φ` (a contact evaluation reads it
+    /// several times).
+    tangent: Vector2<f64>,
+}
+
+impl Default for Deck {
+    /// At the origin, level and still.
+    fn default() -> Self {
+        Deck::new(Vector2::zeros(), Vector2::zeros(), 0.0, 0.0)
+    }
 }
 
 impl Deck {
+    /// The deck through `origin` with roll `roll`, moving at `velocity`
+    /// and rolling at `roll_rate`.
+    pub fn new(origin: Vector2<f64>, velocity: Vector2<f64>, roll: f64, roll_rate: f64) -> Self {
+        Deck {
+            origin,
+            velocity,
+            roll,
+            roll_rate,
+            tangent: super::kinematics::unit(roll),
+        }
+    }
+
     /// `τ̂ = (cos φ, sin φ)`.
     pub fn tangent(&self) -> Vector2<f64> {
-        super::kinematics::unit(self.roll)
+        self.tangent
     }
 
     /// `n̂ = Ĩ τ̂ = (-sin φ, cos φ)`.
     pub fn normal(&self) -> Vector2<f64> {
-        rotate_quarter(self.tangent())
+        rotate_quarter(self.tangent)
     }
 
     /// `v_D(P) = Ḋ + φ̇ Ĩ (P - D)`.

@@ -230,7 +230,20 @@ impl Dynamics {
     /// the last [`Dynamics::solve`] (`b[..first]` is set to 0): `L w = b`,
     /// then `Lᵀ x = w`, O(n²).
     pub fn solve_factored(&self, first: usize, b: &mut [f64]) {
-        self.solve_factored_rows(first, b, 1);
+        let n = self.n;
+        let a = &self.mass_matrix;
+        b[..first].fill(0.0);
+        for i in first..n {
+            let row = &a[i * n..(i + 1) * n];
+            b[i] = (b[i] - dot(&row[first..i], &b[first..i])) / row[i];
+        }
+        for i in (first..n).rev() {
+            let mut value = b[i];
+            for k in i + 1..n {
+                value -= a[k * n + i] * b[k];
+            }
+            b[i] = value / a[i * n + i];
+        }
     }
 
     /// Solves `M X = B` for `width` right-hand sides at once: `B` is

@@ -43,12 +43,12 @@ pub struct LandingInputs {
 impl LandingInputs {
     /// The deck line at time `t`.
     pub fn deck(&self, t: f64) -> Deck {
-        Deck {
-            origin: Vector2::new(self.deck_x.at(t), self.deck_y.at(t)),
-            velocity: Vector2::new(self.deck_x_rate.at(t), self.deck_y_rate.at(t)),
-            roll: self.deck_roll.at(t),
-            roll_rate: self.deck_roll_rate.at(t),
-        }
+        Deck::new(
+            Vector2::new(self.deck_x.at(t), self.deck_y.at(t)),
+            Vector2::new(self.deck_x_rate.at(t), self.deck_y_rate.at(t)),
+            self.deck_roll.at(t),
+            self.deck_roll_rate.at(t),
+        )
     }
 
     /// `deck.roll`, `deck.rollRate`, `deck.rollAcceleration` at `t`.

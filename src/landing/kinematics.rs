@@ -119,6 +119,21 @@ pub struct Kinematics {
     /// Per leg, the joints `P_1..P_N` and the foot `P_{N+1}`.
     pub joints: [Vec<Point>; 2],
     joint_count: usize,
+    /// The orientations at `orientation_q`.
+    orientations: Orientations,
+    /// The `q` the orientations belong to (NaN before the first update).
+    orientation_q: Vec<f64>,
+}
+
+/// The unit vectors of every body at one `q`: what the sines and cosines
+/// of an update are. A Jacobian differences the rates, the bristles and
+/// time at the same `q`, so most updates find them unchanged.
+#[derive(Clone, Debug, PartialEq)]
+struct Orientations {
+    /// `A(θ)`.
+    attitude: nalgebra::Rotation2<f64>,
+    /// Per leg, `u(θ + a_i)` of the stub and `u(φ_j)` of the segments.
+    units: [Vec<Vector2<f64>>; 2],
 }
 
 impl Kinematics {
@@ -147,7 +162,17 @@ impl Kinematics {
             bodies,
             joints: [vec![Point::default(); n + 1], vec![Point::default(); n + 1]],
             joint_count: n,
+            orientations: Orientations {
+                attitude: nalgebra::Rotation2::identity(),
+                units: [vec![Vector2::zeros(); n + 1], vec![Vector2::zeros(); n + 1]],
+            },
+            orientation_q: vec![f64::NAN; FUSELAGE_COORDINATES + 2 * n],
         }
+    }
+
+    /// `A(θ)` at the last update.
+    pub fn attitude(&self) -> &nalgebra::Rotation2<f64> {
+        &self.orientations.attitude
     }
 
     /// `N`, joints per leg.
@@ -199,11 +224,15 @@ impl Kinematics {
             angular_acceleration,
             ..self.bodies[0]
         };
-        let attitude = nalgebra::Rotation2::new(theta);
+        if self.orientation_q != q {
+            self.orient(mounts, q);
+        }
+        let attitude = self.orientations.attitude;
         for (leg, mount) in mounts.iter().enumerate() {
+            let units = &self.orientations.units[leg];
             let root = centre.carried(attitude * mount.root, rate, angular_acceleration);
-            let mut angle = theta + mount.axis_angle;
-            let stub = unit(angle) * chain.stub_length;
+            let angle = theta + mount.axis_angle;
+            let stub = units[0] * chain.stub_length;
             let stub_body = &mut self.bodies[1 + leg];
             *stub_body = Body {
                 centre: root.carried(stub / 2.0, rate, angular_acceleration),
@@ -213,14 +242,14 @@ impl Kinematics {
                 ..*stub_body
             };
             let mut joint = root.carried(stub, rate, angular_acceleration);
-            let (mut omega, mut omega_dot) = (rate, angular_acceleration);
+            let (mut angle, mut omega, mut omega_dot) = (angle, rate, angular_acceleration);
             for j in 0..self.joint_count {
                 let k = self.coordinate(leg, j);
                 angle += q[k];
                 omega += qd[k];
                 omega_dot += acc(k);
                 self.joints[leg][j] = joint;
-                let half = unit(angle) * (chain.segment_lengths[j] / 2.0);
+                let half = units[1 + j] * (chain.segment_lengths[j] / 2.0);
                 let index = self.body(leg, j);
                 let segment = &mut self.bodies[index];
                 *segment = Body {
@@ -243,5 +272,21 @@ impl Kinematics {
                 ..*foot
             };
         }
+    }
+
+    /// The sines and cosines of `q`: [`Orientations`].
+    fn orient(&mut self, mounts: &[Mount; 2], q: &[f64]) {
+        self.orientations.attitude = nalgebra::Rotation2::new(q[ROLL]);
+        let joints = self.joint_count;
+        for (leg, mount) in mounts.iter().enumerate() {
+            let mut angle = q[ROLL] + mount.axis_angle;
+            let units = &mut self.orientations.units[leg];
+            units[0] = unit(angle);
+            for (j, u) in units[1..].iter_mut().enumerate() {
+                angle += q[FUSELAGE_COORDINATES + leg * joints + j];
+                *u = unit(angle);
+            }
+        }
+        self.orientation_q.copy_from_slice(q);
     }
 }

@@ -285,11 +285,19 @@ impl Default for LandingParams {
             // Positions to 1 µm (the rates relaxed by ω₁·1 s and the
             // bristles scaled to their size, `LandingPlant`'s tolerance
             // factors): the default landing's figures agree with a run at
-            // atol 1e-8 to four digits.
+            // atol 1e-8 to four digits. The step limit only caps the steps
+            // of a gear at rest, where the error control would take longer
+            // ones: contact cannot be stepped over (the deck is a
+            // half-plane, so a step that ends below it is rejected, and a
+            // step through a bounce would end deep in penetration), and the
+            // peaks of the landing come in short steps. 0.05 s against
+            // 0.01 s: 719 steps instead of 1012 for the default landing,
+            // positions within 9e-8 m of a run at tolerance 1e-12 either
+            // way, peaks equal to 5 digits (`benches/landing.rs`).
             solver: SolverParams {
                 relative_tolerance: 1e-6,
                 absolute_tolerance: 1e-6,
-                max_step: 1e-2,
+                max_step: 0.05,
             },
         }
     }

@@ -35,7 +35,7 @@ use super::kinematics::{Kinematics, Mount, FUSELAGE_COORDINATES, ROLL, X, Y};
 use super::linearization::{Linearization, RATES};
 use super::metrics::LandingMetrics;
 use super::params::{Engage, LandingParams};
-use crate::model::leg::{rotate_quarter, LegTerms, Section, Side};
+use crate::model::leg::{LegTerms, Section, Side};
 use crate::model::params::ParamError;
 use crate::solver::stiff::{AcceptedStep, StiffSystem};
 use nalgebra::Vector2;
@@ -335,7 +335,7 @@ impl LandingPlant {
                 .command(&self.inputs, self.engaged_at, t, q[ROLL], qd[ROLL]);
         let tip_moment = -levelling.torque / 2.0;
         let thrust = p.vehicle.thrust_ratio * self.weight() + self.inputs.thrust.at(t);
-        let thrust_force = thrust * rotate_quarter(super::kinematics::unit(q[ROLL]));
+        let thrust_force = thrust * (self.kinematics.attitude() * Vector2::y());
         let lateral_force = self.inputs.lateral_force.at(t);
         let vehicle_torque = self.inputs.torque.at(t);
 
