@@ -49,6 +49,8 @@ pub enum LandingError {
     /// `M(q)` lost positive definiteness at time `t` (a pose far outside
     /// the model, e.g. a leg folded through itself after a crash).
     MassNotPositiveDefinite { time: f64 },
+    /// A saved state whose step ahead does not fit its state.
+    MalformedSnapshot,
 }
 
 impl fmt::Display for LandingError {
@@ -58,6 +60,10 @@ impl fmt::Display for LandingError {
             LandingError::MassNotPositiveDefinite { time } => {
                 write!(f, "mass matrix not positive definite at t = {time} s")
             }
+            LandingError::MalformedSnapshot => write!(
+                f,
+                "saved state malformed: its step ahead does not end at its state"
+            ),
         }
     }
 }
@@ -139,6 +145,10 @@ pub struct LandingPlant {
     pub engaged_at: Option<f64>,
     /// The landing metrics so far (a discrete state).
     pub metrics: LandingMetrics,
+    /// Accepted steps that end after this time leave the discrete states
+    /// alone (the simulation applies them once its reported time has
+    /// passed them; `LandingSimulation::advance_interpolating`).
+    pub(super) discrete_until: f64,
     mounts: [Mount; 2],
     kinematics: Kinematics,
     pub(super) dynamics: Dynamics,
@@ -186,6 +196,7 @@ impl LandingPlant {
             inputs: LandingInputs::default(),
             engaged_at: None,
             metrics: LandingMetrics::default(),
+            discrete_until: f64::INFINITY,
             mounts: [Mount::from(&legs[0]), Mount::from(&legs[1])],
             legs,
             chain,
@@ -480,8 +491,12 @@ impl StiffSystem for LandingPlant {
         factors[self.layout.qd()].fill(velocity_factor(&self.chain));
     }
 
-    /// The discrete states after each accepted step: [`LandingPlant::accept`].
+    /// The discrete states after each accepted step: [`LandingPlant::accept`]
+    /// (not for a step that ends after `discrete_until`).
     fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), LandingError> {
+        if step.t > self.discrete_until {
+            return Ok(());
+        }
         self.accept(step.t, step.y)
     }
 }

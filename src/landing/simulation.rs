@@ -9,6 +9,23 @@
 //! step it calls the plant's `StiffSystem::accepted_step`, which updates
 //! the metrics and, with `controller.engage = 1`, sets the engage time at
 //! the first step that ends with a foot on the deck.
+//!
+//! Two ways to advance:
+//!
+//! - [`LandingSimulation::advance_to`] lands the integrator exactly on the
+//!   end time: the last step is shortened to reach it.
+//! - [`LandingSimulation::advance_interpolating`] lets the integrator take
+//!   its natural step past the end time and reports the state there from
+//!   the step's dense output (order 3, within the tolerance). While
+//!   nothing that `f` depends on changes (the inputs, the parameters, the
+//!   engage time), the next call continues from the integrator's own
+//!   point, so a master stepping at 1 ms pays for the ~7 ms steps the
+//!   landing needs rather than for 1-ms steps. Anything changed, and the
+//!   integrator restarts from the reported state (as CVODE-based FMUs
+//!   re-initialize at a communication point). The discrete states follow
+//!   the reported time: the metrics take the sample at each reported time
+//!   and at each step's end once the reported time has passed it, never
+//!   one from ahead of it.
 
 use super::inputs::LandingInputs;
 use super::metrics::LandingMetrics;
@@ -16,7 +33,7 @@ use super::outputs::LandingOutputs;
 use super::params::{Engage, LandingParams, ReferenceParams};
 use super::plant::{LandingError, LandingPlant};
 use crate::model::params::{ControllerParams, ParamError, SolverParams};
-use crate::solver::stiff::{Rodas4, StepMemory, StiffSystem};
+use crate::solver::stiff::{Rodas4, SavedStep, StepMemory, StiffSystem};
 use crate::solver::{SolverError, Tolerances};
 use serde::{Deserialize, Serialize};
 
@@ -34,15 +51,36 @@ pub struct LandingSnapshot {
     /// `t_engage`.
     pub engaged_at: Option<f64>,
     pub metrics: LandingMetrics,
+    /// While the integrator is ahead of the reported time: that time, the
+    /// conditions of the step, and the step with its dense output. `time`
+    /// and `state` are then the integrator's point, the step's end.
+    pub ahead: Option<(Ahead, SavedStep)>,
+}
+
+/// The integrator has run past the reported time, in a step computed
+/// under these conditions.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Ahead {
+    /// The reported time \[s\], inside the integrator's last step.
+    pub time: f64,
+    /// What `f` depended on during the step.
+    pub inputs: LandingInputs,
+    pub params: LandingParams,
+    pub engaged_at: Option<f64>,
 }
 
 /// A running landing.
 #[derive(Clone, Debug)]
 pub struct LandingSimulation {
     plant: LandingPlant,
+    /// The integrator's point: where its last step ended.
     time: f64,
     state: Vec<f64>,
     integrator: Rodas4,
+    /// Set while the integrator is ahead of the reported time.
+    ahead: Option<Ahead>,
+    /// The reported state while ahead (allocated once).
+    reported: Vec<f64>,
 }
 
 /// The integrator's settings from `solver.*`.
@@ -74,8 +112,10 @@ impl LandingSimulation {
         let mut simulation = LandingSimulation {
             state: Vec::new(),
             time: start_time,
+            reported: vec![0.0; plant.dimension()],
             plant,
             integrator,
+            ahead: None,
         };
         simulation.reinitialize()?;
         Ok(simulation)
@@ -86,7 +126,9 @@ impl LandingSimulation {
     /// the start state, fresh metrics, the engage time for
     /// `controller.engage = 0`, and a fresh integrator memory.
     pub fn reinitialize(&mut self) -> Result<(), LandingError> {
-        let t = self.time;
+        let t = self.time();
+        self.time = t;
+        self.ahead = None;
         self.state = self.plant.initial_state(t);
         self.plant.metrics = LandingMetrics::default();
         self.plant.engaged_at = match self.plant.params.activation.engage {
@@ -106,12 +148,30 @@ impl LandingSimulation {
         plant.metrics = snapshot.metrics;
         let mut integrator = integrator(&plant);
         integrator.restore(snapshot.integrator);
-        Ok(LandingSimulation {
+        let mut simulation = LandingSimulation {
+            reported: vec![0.0; plant.dimension()],
             plant,
             time: snapshot.time,
             state: snapshot.state,
             integrator,
-        })
+            ahead: None,
+        };
+        if let Some((ahead, step)) = snapshot.ahead {
+            let fits = step.t == simulation.time
+                && step.t_start <= ahead.time
+                && ahead.time < step.t
+                && step.y == simulation.state;
+            if !fits {
+                return Err(LandingError::MalformedSnapshot);
+            }
+            simulation
+                .integrator
+                .restore_last_step(&step)
+                .map_err(|_| LandingError::MalformedSnapshot)?;
+            simulation.ahead = Some(ahead);
+            simulation.interpolate(ahead.time);
+        }
+        Ok(simulation)
     }
 
     /// The state to save.
@@ -124,6 +184,13 @@ impl LandingSimulation {
             integrator: self.integrator.memory(),
             engaged_at: self.plant.engaged_at,
             metrics: self.plant.metrics,
+            ahead: self.ahead.map(|ahead| {
+                let step = self
+                    .integrator
+                    .save_last_step()
+                    .expect("an integrator ahead has a last step");
+                (ahead, step)
+            }),
         }
     }
 
@@ -135,14 +202,18 @@ impl LandingSimulation {
         &self.plant
     }
 
-    /// \[s\].
+    /// The reported time \[s\].
     pub fn time(&self) -> f64 {
-        self.time
+        self.ahead.map_or(self.time, |a| a.time)
     }
 
-    /// `y`.
+    /// `y` at the reported time.
     pub fn state(&self) -> &[f64] {
-        &self.state
+        if self.ahead.is_some() {
+            &self.reported
+        } else {
+            &self.state
+        }
     }
 
     pub fn inputs(&self) -> &LandingInputs {
@@ -206,12 +277,110 @@ impl LandingSimulation {
     /// Advances to exactly `end`. On failure the state stays at the last
     /// accepted time.
     pub fn advance_to(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
+        self.check_end(end)?;
+        self.restart_at_report();
         self.integrator
             .advance_to(&mut self.plant, &mut self.time, &mut self.state, end)
     }
 
+    /// Advances the reported time to `end`, the integrator stepping past it
+    /// when its step is longer (see the module documentation). On failure
+    /// the state stays at the last accepted time, reported there.
+    pub fn advance_interpolating(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
+        self.check_end(end)?;
+        if let Some(ahead) = self.ahead {
+            if !self.unchanged_since(&ahead) {
+                self.restart_at_report();
+            } else if end < self.time {
+                return self.report(end);
+            } else {
+                // The step's end is reached: its discrete update is due.
+                self.ahead = None;
+                self.accept_at_point()?;
+            }
+        }
+        let conditions = Ahead {
+            time: end,
+            inputs: self.plant.inputs,
+            params: self.plant.params,
+            engaged_at: self.plant.engaged_at,
+        };
+        self.plant.discrete_until = end;
+        let advanced =
+            self.integrator
+                .advance_past(&mut self.plant, &mut self.time, &mut self.state, end);
+        self.plant.discrete_until = f64::INFINITY;
+        advanced?;
+        if self.time > end {
+            self.ahead = Some(conditions);
+            self.report(end)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// `end` must be finite and not before the reported time.
+    fn check_end(&self, end: f64) -> Result<(), SolverError<LandingError>> {
+        let t = self.time();
+        if end.is_finite() && end >= t {
+            Ok(())
+        } else {
+            Err(SolverError::InvalidEndTime { t, end })
+        }
+    }
+
+    /// Whether `f` still depends on what it did during the step ahead.
+    fn unchanged_since(&self, ahead: &Ahead) -> bool {
+        ahead.inputs == self.plant.inputs
+            && ahead.params == self.plant.params
+            && ahead.engaged_at == self.plant.engaged_at
+    }
+
+    /// The reported state becomes the integrator's point (nothing happens
+    /// when the integrator is not ahead).
+    fn restart_at_report(&mut self) {
+        if let Some(ahead) = self.ahead.take() {
+            self.time = ahead.time;
+            self.state.copy_from_slice(&self.reported);
+        }
+    }
+
+    /// Reports `end` (inside the step ahead, before its end): the state
+    /// interpolated there and its discrete update.
+    fn report(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
+        if let Some(ahead) = self.ahead.as_mut() {
+            ahead.time = end;
+        }
+        self.interpolate(end);
+        self.plant
+            .accept(end, &self.reported)
+            .map_err(|source| SolverError::System { t: end, source })
+    }
+
+    /// The discrete update at the integrator's point.
+    fn accept_at_point(&mut self) -> Result<(), SolverError<LandingError>> {
+        self.plant
+            .accept(self.time, &self.state)
+            .map_err(|source| SolverError::System {
+                t: self.time,
+                source,
+            })
+    }
+
+    /// The state at `time` (inside the last step) into `reported`.
+    fn interpolate(&mut self, time: f64) {
+        self.integrator
+            .last_step()
+            .expect("an integrator ahead has a last step")
+            .interpolate(time, &mut self.reported);
+    }
+
     /// Every output at the current state.
     pub fn outputs(&mut self) -> Result<LandingOutputs, LandingError> {
-        self.plant.outputs(self.time, &self.state)
+        let (time, state) = match self.ahead {
+            Some(ahead) => (ahead.time, &self.reported),
+            None => (self.time, &self.state),
+        };
+        self.plant.outputs(time, state)
     }
 }

@@ -227,7 +227,7 @@ impl Fmi2Model for FlexGearLandingFmu {
 
     fn do_step(&mut self, current_communication_point: f64, step: f64) -> Result<(), StepFailure> {
         let end = current_communication_point + step;
-        let advanced = self.sim.advance_to(end);
+        let advanced = self.sim.advance_interpolating(end);
         self.observe();
         advanced.map_err(|e| StepFailure::Discard {
             last_successful_time: self.sim.time(),

@@ -166,7 +166,8 @@ fn start_values_are_the_model_defaults() {
 }
 
 /// The FMU at 1 ms communication steps is the simulation advanced to the
-/// same points, bit for bit.
+/// same points (interpolating: the integrator keeps its natural steps),
+/// bit for bit.
 #[test]
 fn the_fmu_reproduces_the_simulation_bit_for_bit() {
     let s = Session::initialized();
@@ -174,7 +175,8 @@ fn the_fmu_reproduces_the_simulation_bit_for_bit() {
     for k in 0..300 {
         assert_eq!(s.step(f64::from(k) * STEP, STEP), fmi2Status::Ok);
         // The same end time the FMU computes, t + h (not (k + 1) h).
-        sim.advance_to(f64::from(k) * STEP + STEP).unwrap();
+        sim.advance_interpolating(f64::from(k) * STEP + STEP)
+            .unwrap();
     }
     assert_eq!(s.get_real(vr::FUSELAGE_Y).1, sim.state()[1]);
     let o = sim.outputs().unwrap();

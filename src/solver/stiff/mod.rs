@@ -140,7 +140,9 @@ mod lu;
 mod rodas4;
 mod tableau;
 
-pub use rodas4::{InvalidTolerances, PreviousStep, Rodas4, StepMemory, StiffStats};
+pub use rodas4::{
+    InvalidTolerances, MalformedStep, PreviousStep, Rodas4, SavedStep, StepMemory, StiffStats,
+};
 
 /// A first-order system `y' = f(t, y)` for the stiff integrator.
 ///

@@ -100,6 +100,35 @@ pub struct StepMemory {
     pub stats: StiffStats,
 }
 
+/// An accepted step and its dense output as a plain value
+/// ([`Rodas4::save_last_step`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SavedStep {
+    /// Start and end of the step \[s\].
+    pub t_start: f64,
+    pub t: f64,
+    /// The state at both ends.
+    pub y_start: Vec<f64>,
+    pub y: Vec<f64>,
+    /// `w₁`, `w₂` of the continuous extension.
+    pub dense: [Vec<f64>; 2],
+}
+
+/// A [`SavedStep`] that does not fit the integrator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MalformedStep;
+
+impl fmt::Display for MalformedStep {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "saved step does not fit the integrator (lengths or times)"
+        )
+    }
+}
+
+impl std::error::Error for MalformedStep {}
+
 /// Tolerances the integrator cannot work with.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InvalidTolerances(pub Tolerances);
@@ -146,6 +175,15 @@ struct Work {
     step_end: Vec<f64>,
     dense: [Vec<f64>; 2],
     step_times: Option<(f64, f64)>,
+}
+
+/// How an advance ends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Ending {
+    /// Exactly at the end time.
+    Land,
+    /// At the end of the first step that reaches or passes it.
+    Pass,
 }
 
 /// Outcome of one step attempt.
@@ -246,6 +284,46 @@ impl Rodas4 {
         Some(self.work.accepted_step(start, end))
     }
 
+    /// The last accepted step as a plain value, to save with a state that
+    /// interpolates in it (after [`Rodas4::advance_past`]).
+    pub fn save_last_step(&self) -> Option<SavedStep> {
+        let (t_start, t) = self.work.step_times?;
+        Some(SavedStep {
+            t_start,
+            t,
+            y_start: self.work.step_start.clone(),
+            y: self.work.step_end.clone(),
+            dense: self.work.dense.clone(),
+        })
+    }
+
+    /// Makes `step` the last accepted step again (after
+    /// [`Rodas4::restore`], which forgets it).
+    ///
+    /// # Errors
+    ///
+    /// If a vector of `step` is not [`Rodas4::dimension`] long or its
+    /// times are not an increasing finite pair (a corrupted saved state).
+    pub fn restore_last_step(&mut self, step: &SavedStep) -> Result<(), MalformedStep> {
+        let n = self.n;
+        let lengths_fit = [&step.y_start, &step.y, &step.dense[0], &step.dense[1]]
+            .iter()
+            .all(|v| v.len() == n);
+        if !lengths_fit
+            || !(step.t_start.is_finite() && step.t.is_finite() && step.t > step.t_start)
+        {
+            return Err(MalformedStep);
+        }
+        let work = &mut self.work;
+        work.step_start.copy_from_slice(&step.y_start);
+        work.step_end.copy_from_slice(&step.y);
+        for (w, d) in work.dense.iter_mut().zip(&step.dense) {
+            w.copy_from_slice(d);
+        }
+        work.step_times = Some((step.t_start, step.t));
+        Ok(())
+    }
+
     /// Advances `(t, y)` to exactly `end` with error control.
     ///
     /// The last step lands on `end` (`*t == end` on return), never beyond
@@ -306,6 +384,44 @@ impl Rodas4 {
         y: &mut [f64],
         end: f64,
     ) -> Result<(), SolverError<S::Error>> {
+        self.advance(system, t, y, end, Ending::Land)
+    }
+
+    /// Advances `(t, y)` with error control until `t ≥ end`, with the
+    /// steps the error control chooses: the last step ends at or beyond
+    /// `end`, none is shortened to land on it. The last step and its dense
+    /// output are then [`Rodas4::last_step`], from which the state at `end`
+    /// is interpolated (order 3, within the tolerance); a master that steps
+    /// an unchanged system in short communication steps gets them for the
+    /// price of the natural steps. Otherwise as [`Rodas4::advance_to`].
+    ///
+    /// # Errors
+    ///
+    /// As [`Rodas4::advance_to`].
+    ///
+    /// # Panics
+    ///
+    /// As [`Rodas4::advance_to`].
+    pub fn advance_past<S: StiffSystem>(
+        &mut self,
+        system: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+        end: f64,
+    ) -> Result<(), SolverError<S::Error>> {
+        self.advance(system, t, y, end, Ending::Pass)
+    }
+
+    /// The stepping loop of [`Rodas4::advance_to`] and
+    /// [`Rodas4::advance_past`].
+    fn advance<S: StiffSystem>(
+        &mut self,
+        system: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+        end: f64,
+        ending: Ending,
+    ) -> Result<(), SolverError<S::Error>> {
         self.check_dimensions(system, y);
         if !end.is_finite() || end < *t {
             return Err(SolverError::InvalidEndTime { t: *t, end });
@@ -331,12 +447,11 @@ impl Rodas4 {
             }
             let remaining = end - *t;
             let longest = (LANDING_STRETCH * h).min(self.tolerances.max_step);
-            let (size, lands) = if remaining <= longest {
-                (remaining, true)
-            } else if remaining < 2.0 * h {
-                (0.5 * remaining, false)
-            } else {
-                (h, false)
+            let (size, lands) = match ending {
+                Ending::Pass => (h, false),
+                Ending::Land if remaining <= longest => (remaining, true),
+                Ending::Land if remaining < 2.0 * h => (0.5 * remaining, false),
+                Ending::Land => (h, false),
             };
             if !lands && size < MIN_STEP_ULPS * f64::EPSILON * t.abs().max(1.0) {
                 return Err(match rejected {
