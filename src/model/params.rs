@@ -5,6 +5,7 @@
 //! importer. Validation runs once, when a [`crate::model::Plant`] is built,
 //! never in the integration loop.
 
+use crate::design::DesignResult;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -309,6 +310,33 @@ impl LegParams {
         check("leg.attachAngle", self.attach_angle, Finite)?;
         check("leg.splayAngle", self.splay_angle, Finite)
     }
+
+    /// The stress-limited tip slope of one link of this leg under a pure end
+    /// moment, `θ₀,max = 2 (l/t) (σ_y/S.F.)/E` \[rad\] (paper Eq. 23;
+    /// [`crate::design::max_tip_slope`]).
+    pub fn max_tip_slope(&self) -> DesignResult<f64> {
+        crate::design::max_tip_slope(
+            self.youngs_modulus,
+            self.yield_strength,
+            self.safety_factor,
+            self.length,
+            self.thickness,
+        )
+    }
+
+    /// The largest ground angle the gear reaches with both legs at
+    /// [`Self::max_tip_slope`] (PRB 1R; [`crate::design::max_ground_angle`],
+    /// whose `rigid_offset` this passes on, `None` = the leg length).
+    pub fn max_ground_angle(&self, rigid_offset: Option<f64>) -> DesignResult<f64> {
+        crate::design::max_ground_angle(
+            self.youngs_modulus,
+            self.yield_strength,
+            self.safety_factor,
+            self.length,
+            self.thickness,
+            rigid_offset,
+        )
+    }
 }
 
 impl ControllerParams {
@@ -352,6 +380,15 @@ impl SolverParams {
             Rule::Positive,
         )?;
         check("solver.maxStep", self.max_step, Rule::Positive)
+    }
+
+    /// These settings with `relative_tolerance` replaced by `tolerance` (the
+    /// tolerance of `fmi2SetupExperiment`, FMI 2.0 §4.2.4), checked by
+    /// [`Self::validate`].
+    pub fn with_relative_tolerance(mut self, tolerance: f64) -> Result<Self, ParamError> {
+        self.relative_tolerance = tolerance;
+        self.validate()?;
+        Ok(self)
     }
 }
 

@@ -2,7 +2,6 @@
 //! generic layer around a [`Simulation`], dispatched through the rows of
 //! [`crate::variables`].
 
-use flexgear::design;
 use flexgear::model::outputs::Outputs;
 use flexgear::model::{Coordinates, Inputs, Params, Ramp};
 use flexgear::simulation::{Simulation, Snapshot, State};
@@ -114,29 +113,12 @@ impl FlexGearFmu {
 
     /// `leg.maxTipSlope` (docs/DESIGN.md §2).
     pub fn leg_max_tip_slope(&self) -> Result<f64, ModelError> {
-        let leg = &self.sim.params().leg;
-        design::max_tip_slope(
-            leg.youngs_modulus,
-            leg.yield_strength,
-            leg.safety_factor,
-            leg.length,
-            leg.thickness,
-        )
-        .map_err(error)
+        self.sim.params().leg.max_tip_slope().map_err(error)
     }
 
     /// `gear.maxGroundAngle` (docs/DESIGN.md §4, rigid offset = leg length).
     pub fn gear_max_ground_angle(&self) -> Result<f64, ModelError> {
-        let leg = &self.sim.params().leg;
-        design::max_ground_angle(
-            leg.youngs_modulus,
-            leg.yield_strength,
-            leg.safety_factor,
-            leg.length,
-            leg.thickness,
-            None,
-        )
-        .map_err(error)
+        self.sim.params().leg.max_ground_angle(None).map_err(error)
     }
 }
 
@@ -160,12 +142,10 @@ impl Fmi2Model for FlexGearFmu {
         }
         let mut params = *self.sim.params();
         if let Some(tolerance) = tolerance {
-            params.solver.relative_tolerance = tolerance;
-            params.solver.validate().map_err(|e| {
-                ModelError::new(format!(
-                    "fmi2SetupExperiment: tolerance {tolerance} refused: {e}"
-                ))
-            })?;
+            params.solver = params
+                .solver
+                .with_relative_tolerance(tolerance)
+                .map_err(|e| ModelError::tolerance_refused(tolerance, e))?;
         }
         let mut sim = Simulation::new(params, start_time).map_err(error)?;
         *sim.inputs_mut() = *self.sim.inputs();
@@ -183,11 +163,8 @@ impl Fmi2Model for FlexGearFmu {
     fn do_step(&mut self, current_communication_point: f64, step: f64) -> Result<(), StepFailure> {
         self.outputs.set(None);
         let end = current_communication_point + step;
-        self.sim.advance_to(end).map_err(|e| StepFailure::Discard {
-            last_successful_time: self.sim.time(),
-            reason: format!(
-                "fmi2DoStep: integration from t = {current_communication_point} s failed: {e}"
-            ),
+        self.sim.advance_to(end).map_err(|e| {
+            StepFailure::integration_failed(current_communication_point, self.sim.time(), e)
         })
     }
 

@@ -14,7 +14,6 @@
 //!   a set), so that reading them is a field access; the plant needs its
 //!   scratch space (`&mut`) to evaluate them.
 
-use flexgear::design;
 use flexgear::landing::{
     LandingInputs, LandingMetrics, LandingOutputs, LandingParams, LandingSimulation,
     LandingSnapshot,
@@ -164,15 +163,7 @@ impl FlexGearLandingFmu {
 
     /// `leg.maxTipSlope` (docs/DESIGN.md §2).
     pub fn leg_max_tip_slope(&self) -> Result<f64, ModelError> {
-        let leg = &self.params.leg;
-        design::max_tip_slope(
-            leg.youngs_modulus,
-            leg.yield_strength,
-            leg.safety_factor,
-            leg.length,
-            leg.thickness,
-        )
-        .map_err(error)
+        self.params.leg.max_tip_slope().map_err(error)
     }
 }
 
@@ -198,14 +189,11 @@ impl Fmi2Model for FlexGearLandingFmu {
         _stop_time: Option<f64>,
     ) -> Result<(), ModelError> {
         if let Some(tolerance) = tolerance {
-            let mut solver = self.params.solver;
-            solver.relative_tolerance = tolerance;
-            solver.validate().map_err(|e| {
-                ModelError::new(format!(
-                    "fmi2SetupExperiment: tolerance {tolerance} refused: {e}"
-                ))
-            })?;
-            self.params.solver = solver;
+            self.params.solver = self
+                .params
+                .solver
+                .with_relative_tolerance(tolerance)
+                .map_err(|e| ModelError::tolerance_refused(tolerance, e))?;
         }
         if self.inconsistent.is_none() {
             self.sim = Self::start(self.params, start_time, *self.sim.inputs())?;
@@ -229,11 +217,8 @@ impl Fmi2Model for FlexGearLandingFmu {
         let end = current_communication_point + step;
         let advanced = self.sim.advance_to(end);
         self.observe();
-        advanced.map_err(|e| StepFailure::Discard {
-            last_successful_time: self.sim.time(),
-            reason: format!(
-                "fmi2DoStep: integration from t = {current_communication_point} s failed: {e}"
-            ),
+        advanced.map_err(|e| {
+            StepFailure::integration_failed(current_communication_point, self.sim.time(), e)
         })
     }
 

@@ -257,6 +257,13 @@ impl ModelError {
             message: message.into(),
         }
     }
+
+    /// `fmi2SetupExperiment`'s `tolerance` refused by the model for `reason`.
+    pub fn tolerance_refused(tolerance: f64, reason: impl fmt::Display) -> Self {
+        ModelError::new(format!(
+            "fmi2SetupExperiment: tolerance {tolerance} refused: {reason}"
+        ))
+    }
 }
 
 impl fmt::Display for ModelError {
@@ -281,4 +288,22 @@ pub enum StepFailure {
     },
     /// The instance is broken: `fmi2Error`.
     Error(String),
+}
+
+impl StepFailure {
+    /// The integrator failed in the step from `communication_point` for
+    /// `reason`, and stopped at `last_successful_time`: a
+    /// [`StepFailure::Discard`].
+    pub fn integration_failed(
+        communication_point: f64,
+        last_successful_time: f64,
+        reason: impl fmt::Display,
+    ) -> Self {
+        StepFailure::Discard {
+            last_successful_time,
+            reason: format!(
+                "fmi2DoStep: integration from t = {communication_point} s failed: {reason}"
+            ),
+        }
+    }
 }
