@@ -190,14 +190,8 @@ fn optional_integer(x: Option<i32>) -> String {
 
 fn variable_row(info: &ModelInfo, v: &Variable) -> Vec<String> {
     let (type_name, unit, min, max) = match v.kind {
-        Kind::Real {
-            unit,
-            display_unit,
-            min,
-            max,
-            ..
-        } => {
-            let unit = match (unit, display_unit) {
+        Kind::Real { min, max, .. } => {
+            let unit = match v.kind.units() {
                 (Some(u), Some(d)) => format!("{u} (shown in {d})"),
                 (Some(u), None) => u.to_owned(),
                 (None, _) => String::new(),

@@ -623,13 +623,8 @@ fn write_model_variables(out: &mut XmlOut, variables: &[Variable]) -> Result<(),
 fn type_attributes(variables: &[Variable], v: &Variable) -> Result<Attributes, DescriptionError> {
     let mut a = Attributes::new(format!("variable `{}`", v.name));
     match v.kind {
-        Kind::Real {
-            unit,
-            display_unit,
-            min,
-            max,
-            ..
-        } => {
+        Kind::Real { min, max, .. } => {
+            let (unit, display_unit) = v.kind.units();
             if let Some(unit) = unit {
                 a.text("unit", unit);
             }

@@ -116,6 +116,16 @@ impl Kind {
         }
     }
 
+    /// The `unit` and `displayUnit` of a Real; none for the other types.
+    pub const fn units(self) -> (Option<&'static str>, Option<&'static str>) {
+        match self {
+            Kind::Real {
+                unit, display_unit, ..
+            } => (unit, display_unit),
+            _ => (None, None),
+        }
+    }
+
     /// An Integer without bounds.
     pub const INTEGER: Kind = Kind::Integer {
         min: None,
