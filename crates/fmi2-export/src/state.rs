@@ -81,6 +81,11 @@ impl StateSet {
         StateSet(bits)
     }
 
+    /// The set less `state`.
+    const fn without(self, state: State) -> StateSet {
+        StateSet(self.0 & !state.bit())
+    }
+
     /// Whether `state` is in the set.
     pub const fn contains(self, state: State) -> bool {
         self.0 & state.bit() != 0
@@ -93,22 +98,9 @@ use State::*;
 /// `fmi2SetDebugLogging`; and `fmi2CancelStep`, which the standard allows
 /// only in `stepInProgress` (never entered here): it answers with its
 /// capability message in any live state instead.
-const LIVE: StateSet = StateSet::of(&[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-]);
+const LIVE: StateSet = ANY.without(Fatal);
 /// Getters: from initialization mode on, including `error` for diagnosis.
-const READABLE: StateSet = StateSet::of(&[
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-]);
+const READABLE: StateSet = LIVE.without(Instantiated);
 /// Setters (the per-variable rules narrow this further).
 const WRITABLE: StateSet = StateSet::of(&[Instantiated, InitializationMode, StepComplete]);
 /// `fmi2FreeInstance`: always, even after `fmi2Fatal`, so memory is returned.

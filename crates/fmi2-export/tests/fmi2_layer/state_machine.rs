@@ -7,8 +7,9 @@ use fmi2_export::types::*;
 
 use super::probe::*;
 
-/// The states a session can be driven into, by the standard's names.
-const STATES: [&str; 7] = [
+/// The states a session can be driven into, by the standard's names
+/// (`fatal` last).
+static STATES: [&str; 7] = [
     "instantiated",
     "initializationMode",
     "stepComplete",
@@ -63,28 +64,16 @@ fn with_donor_state<T>(f: impl FnOnce(&Session, fmi2FMUstate) -> T) -> T {
 /// Each instance function with a call that is legal apart from the state,
 /// and the states in which FMI 2.0.4 §4.2.4 allows it.
 fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
-    const LIVE: &[&str] = &[
-        "instantiated",
-        "initializationMode",
-        "stepComplete",
-        "stepFailed",
-        "terminated",
-        "error",
-    ];
-    const READ: &[&str] = &[
-        "initializationMode",
-        "stepComplete",
-        "stepFailed",
-        "terminated",
-        "error",
-    ];
+    // Every state but `fatal`; of those, every one but `instantiated`.
+    let live: &'static [&str] = &STATES[..6];
+    let read: &'static [&str] = &STATES[1..6];
     const WRITE: &[&str] = &["instantiated", "initializationMode", "stepComplete"];
     const STATUS: &[&str] = &["stepComplete", "stepFailed", "terminated"];
     vec![
         (
             "fmi2SetDebugLogging",
             |s| unsafe { e::set_debug_logging::<Probe>(s.c, 1, 0, std::ptr::null()) },
-            LIVE,
+            live,
         ),
         (
             "fmi2SetupExperiment",
@@ -106,11 +95,11 @@ fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
             |s| s.terminate(),
             &["stepComplete", "stepFailed"],
         ),
-        ("fmi2Reset", |s| s.reset(), LIVE),
-        ("fmi2GetReal", |s| s.get_real(OUT_REAL).0, READ),
-        ("fmi2GetInteger", |s| s.get_integer(P_COUNT).0, READ),
-        ("fmi2GetBoolean", |s| s.get_boolean(P_FLAG).0, READ),
-        ("fmi2GetString", |s| s.get_string(P_LABEL).0, READ),
+        ("fmi2Reset", |s| s.reset(), live),
+        ("fmi2GetReal", |s| s.get_real(OUT_REAL).0, read),
+        ("fmi2GetInteger", |s| s.get_integer(P_COUNT).0, read),
+        ("fmi2GetBoolean", |s| s.get_boolean(P_FLAG).0, read),
+        ("fmi2GetString", |s| s.get_string(P_LABEL).0, read),
         ("fmi2SetReal", |s| s.set_real(IN_REAL, 1.0), WRITE),
         ("fmi2SetInteger", |s| s.set_integer(P_COUNT, 2), WRITE),
         ("fmi2SetBoolean", |s| s.set_boolean(P_FLAG, true), WRITE),
@@ -124,17 +113,17 @@ fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
                 }
                 status
             },
-            LIVE,
+            live,
         ),
         (
             "fmi2SetFMUstate",
             |s| with_donor_state(|_, state| s.set_state(state)),
-            LIVE,
+            live,
         ),
         (
             "fmi2FreeFMUstate",
             |s| s.free_state(std::ptr::null_mut()),
-            LIVE,
+            live,
         ),
         (
             "fmi2SerializedFMUstateSize",
@@ -144,7 +133,7 @@ fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
                     unsafe { e::serialized_fmu_state_size::<Probe>(s.c, state, &mut size) }
                 })
             },
-            LIVE,
+            live,
         ),
         (
             "fmi2SerializeFMUstate",
@@ -161,7 +150,7 @@ fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
                     }
                 })
             },
-            LIVE,
+            live,
         ),
         (
             "fmi2DeSerializeFMUstate",
@@ -173,7 +162,7 @@ fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
                 }
                 status
             },
-            LIVE,
+            live,
         ),
         (
             "fmi2SetRealInputDerivatives",
@@ -192,12 +181,12 @@ fn table() -> Vec<(&'static str, Call, &'static [&'static str])> {
         (
             "fmi2CancelStep",
             |s| unsafe { e::cancel_step::<Probe>(s.c) },
-            LIVE,
+            live,
         ),
         (
             "fmi2GetDirectionalDerivative",
             |s| unsafe { e::get_directional_derivative::<Probe>(s.c) },
-            READ,
+            read,
         ),
         ("fmi2GetRealStatus", |s| s.real_status(2).0, STATUS),
         ("fmi2GetBooleanStatus", |s| s.boolean_status(3).0, STATUS),
