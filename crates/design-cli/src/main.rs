@@ -144,95 +144,58 @@ fn verdict(utilisation: f64) -> &'static str {
     }
 }
 
+/// Prints `rows` of the report table: name, value, unit (or verdict).
+fn print_rows(rows: &[(&str, String, &str)]) {
+    for (name, value, unit) in rows {
+        println!("  {name:<38} {value:>12} {unit}");
+    }
+}
+
 fn print_table(input: &GearDesignInput, report: &GearDesignReport) {
-    let row = |name: &str, value: String, unit: &str| println!("  {name:<38} {value:>12} {unit}");
     println!(
         "FlexGear design report: {} (S.F. {})",
         input.material.name, input.safety_factor
     );
-    row(
-        "link l x t x w",
-        format!("{} x {} x {}", input.length, input.thickness, input.width),
-        "m",
-    );
-    row(
-        "links per leg, rigid offset L0",
-        format!("{}, {}", input.links, input.rigid_offset),
-        "-, m",
-    );
-    row(
-        "allowable stress",
-        format!("{:.1}", report.allowable_stress / 1e6),
-        "MPa",
-    );
-    row(
-        "max tip slope",
-        format!("{:.4}", report.max_tip_slope),
-        &format!("rad ({:.1} deg)", report.max_tip_slope.to_degrees()),
-    );
-    row(
-        "max link moment M_max",
-        format!("{:.3}", report.max_link_moment),
-        "N m",
-    );
-    row(
-        "max ground angle",
-        format!("{:.2}", report.max_ground_angle.to_degrees()),
-        "deg",
-    );
-    row(
-        "leg spread at max ground angle",
-        format!("{:.4}", report.spread_at_max_ground_angle),
-        "m",
-    );
+    let tip_slope_unit = format!("rad ({:.1} deg)", report.max_tip_slope.to_degrees());
+    #[rustfmt::skip] // a table: one row a line
+    let geometry = [
+        ("link l x t x w", format!("{} x {} x {}", input.length, input.thickness, input.width), "m"),
+        ("links per leg, rigid offset L0", format!("{}, {}", input.links, input.rigid_offset), "-, m"),
+        ("allowable stress", format!("{:.1}", report.allowable_stress / 1e6), "MPa"),
+        ("max tip slope", format!("{:.4}", report.max_tip_slope), &tip_slope_unit),
+        ("max link moment M_max", format!("{:.3}", report.max_link_moment), "N m"),
+        ("max ground angle", format!("{:.2}", report.max_ground_angle.to_degrees()), "deg"),
+        ("leg spread at max ground angle", format!("{:.4}", report.spread_at_max_ground_angle), "m"),
+    ];
+    print_rows(&geometry);
     println!(
         "At ground angle {:.2} deg (tip slope {:.4} rad), weight {} N:",
         report.ground_angle.to_degrees(),
         report.tip_slope,
         input.weight
     );
-    row(
-        "load on the more loaded foot",
-        format!("{:.3}", report.foot_load),
-        "N",
-    );
-    row(
-        "net root moment per link",
-        format!("{:.3}", report.net_link_moment),
-        "N m",
-    );
-    row(
-        "link utilisation M_net/M_max",
-        format!("{:.3}", report.link_utilisation),
-        verdict(report.link_utilisation),
-    );
-    row(
-        "belt tip moment per link",
-        format!("{:.3}", report.belt_tip_moment),
-        "N m",
-    );
-    row(
-        "allowable weight",
-        format!("{:.2}", report.allowable_weight),
-        "N",
-    );
+    #[rustfmt::skip]
+    let loads = [
+        ("load on the more loaded foot", format!("{:.3}", report.foot_load), "N"),
+        ("net root moment per link", format!("{:.3}", report.net_link_moment), "N m"),
+        ("link utilisation M_net/M_max", format!("{:.3}", report.link_utilisation), verdict(report.link_utilisation)),
+        ("belt tip moment per link", format!("{:.3}", report.belt_tip_moment), "N m"),
+        ("allowable weight", format!("{:.2}", report.allowable_weight), "N"),
+    ];
+    print_rows(&loads);
     if let Some(belt) = &report.belt {
-        row(
-            "belt amplification",
-            format!("{:.3}", belt.amplification),
-            "-",
-        );
-        row(
-            "centre gear moment",
-            format!("{:.3}", belt.centre_gear_moment),
-            "N m",
-        );
         let tensions: Vec<String> = belt
             .stage_tensions
             .iter()
             .map(|t| format!("{t:.1}"))
             .collect();
-        row("belt tension per stage", tensions.join(", "), "N");
+        #[rustfmt::skip]
+        let belt_rows = [
+            ("belt amplification", format!("{:.3}", belt.amplification), "-"),
+            ("centre gear moment", format!("{:.3}", belt.centre_gear_moment), "N m"),
+            ("belt tension per stage", tensions.join(", "), "N"),
+        ];
+        print_rows(&belt_rows);
     }
     println!(
         "3SFH hinges ({}, t/R {}, K_t {}), sized for M_max:",
