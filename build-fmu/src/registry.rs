@@ -50,6 +50,42 @@ pub struct Summary {
     pub measure: Measure,
 }
 
+impl Panel {
+    /// The panel `title` of `series`, in `y_label`.
+    const fn new(
+        title: &'static str,
+        y_label: &'static str,
+        series: &'static [&'static str],
+    ) -> Panel {
+        Panel {
+            title,
+            y_label,
+            series,
+        }
+    }
+}
+
+impl Summary {
+    /// `measure` over `variables` for the whole run.
+    const fn new(
+        label: &'static str,
+        measure: Measure,
+        variables: &'static [&'static str],
+    ) -> Summary {
+        Summary {
+            label,
+            variables,
+            from_time: 0.0,
+            measure,
+        }
+    }
+
+    /// The same for `time >= from_time` only.
+    const fn after(self, from_time: f64) -> Summary {
+        Summary { from_time, ..self }
+    }
+}
+
 /// How a [`Summary`] reduces its samples to one number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Measure {
@@ -58,183 +94,76 @@ pub enum Measure {
     MaxAbs,
 }
 
+use Measure::{Max, MaxAbs, Min};
+
 /// FlexGear's smoke run (docs/FMU.md §4 names): roll against reference, tracking
 /// error, tip deflections and stress ratios of both legs.
+#[rustfmt::skip]
 pub const FLEXGEAR_EXPERIMENT: ExperimentPlan = ExperimentPlan {
     recorded: &[
-        "fuselage.roll",
-        "fuselage.rollRate",
-        "reference.roll",
-        "control.error",
-        "control.torque",
-        "legR.tipDeflection",
-        "legL.tipDeflection",
-        "legR.stressRatio",
-        "legL.stressRatio",
+        "fuselage.roll", "fuselage.rollRate", "reference.roll", "control.error", "control.torque",
+        "legR.tipDeflection", "legL.tipDeflection", "legR.stressRatio", "legL.stressRatio",
     ],
     panels: &[
-        Panel {
-            title: "Roll",
-            y_label: "rad",
-            series: &["fuselage.roll", "reference.roll"],
-        },
-        Panel {
-            title: "Tracking error",
-            y_label: "rad",
-            series: &["control.error"],
-        },
-        Panel {
-            title: "Tip deflection",
-            y_label: "m",
-            series: &["legR.tipDeflection", "legL.tipDeflection"],
-        },
-        Panel {
-            title: "Stress ratio",
-            y_label: "1",
-            series: &["legR.stressRatio", "legL.stressRatio"],
-        },
+        Panel::new("Roll", "rad", &["fuselage.roll", "reference.roll"]),
+        Panel::new("Tracking error", "rad", &["control.error"]),
+        Panel::new("Tip deflection", "m", &["legR.tipDeflection", "legL.tipDeflection"]),
+        Panel::new("Stress ratio", "1", &["legR.stressRatio", "legL.stressRatio"]),
     ],
     summaries: &[
-        Summary {
-            label: "maximum |tracking error| after the first second [rad]",
-            variables: &["control.error"],
-            from_time: 1.0,
-            measure: Measure::MaxAbs,
-        },
-        Summary {
-            label: "maximum stress ratio [1]",
-            variables: &["legR.stressRatio", "legL.stressRatio"],
-            from_time: 0.0,
-            measure: Measure::Max,
-        },
+        Summary::new("maximum |tracking error| after the first second [rad]", MaxAbs, &["control.error"]).after(1.0),
+        Summary::new("maximum stress ratio [1]", Max, &["legR.stressRatio", "legL.stressRatio"]),
     ],
     plot_until: None,
 };
 
 /// The Baseline smoke run: the exact decay of `x` from `x0`.
+#[rustfmt::skip]
 const BASELINE_EXPERIMENT: ExperimentPlan = ExperimentPlan {
     recorded: &["x", "der(x)"],
-    panels: &[Panel {
-        title: "State and derivative",
-        y_label: "1, 1/s",
-        series: &["x", "der(x)"],
-    }],
-    summaries: &[Summary {
-        label: "maximum |der(x)| [1/s]",
-        variables: &["der(x)"],
-        from_time: 0.0,
-        measure: Measure::MaxAbs,
-    }],
+    panels: &[Panel::new("State and derivative", "1, 1/s", &["x", "der(x)"])],
+    summaries: &[Summary::new("maximum |der(x)| [1/s]", MaxAbs, &["der(x)"])],
     plot_until: None,
 };
 
 /// The DeckMotion smoke run: ten minutes of the default sea state 6 at the
 /// helideck.
+#[rustfmt::skip]
 const DECK_MOTION_EXPERIMENT: ExperimentPlan = ExperimentPlan {
     recorded: &["roll", "rollRate", "pitch", "heave", "heaveRate", "sway"],
     panels: &[
-        Panel {
-            title: "Roll (> 0 starboard down) and pitch (> 0 bow up)",
-            y_label: "rad",
-            series: &["roll", "pitch"],
-        },
-        Panel {
-            title: "Landing-spot heave (> 0 down)",
-            y_label: "m",
-            series: &["heave"],
-        },
-        Panel {
-            title: "Landing-spot vertical velocity",
-            y_label: "m/s",
-            series: &["heaveRate"],
-        },
+        Panel::new("Roll (> 0 starboard down) and pitch (> 0 bow up)", "rad", &["roll", "pitch"]),
+        Panel::new("Landing-spot heave (> 0 down)", "m", &["heave"]),
+        Panel::new("Landing-spot vertical velocity", "m/s", &["heaveRate"]),
     ],
     summaries: &[
-        Summary {
-            label: "maximum |roll| [rad]",
-            variables: &["roll"],
-            from_time: 0.0,
-            measure: Measure::MaxAbs,
-        },
-        Summary {
-            label: "maximum |heave| at the landing spot [m]",
-            variables: &["heave"],
-            from_time: 0.0,
-            measure: Measure::MaxAbs,
-        },
+        Summary::new("maximum |roll| [rad]", MaxAbs, &["roll"]),
+        Summary::new("maximum |heave| at the landing spot [m]", MaxAbs, &["heave"]),
     ],
     plot_until: None,
 };
 
 /// The FlexGearLanding smoke run: the default 0.5 m/s touchdown on a still
 /// deck (heights, roll, foot forces, stress ratios, slide).
+#[rustfmt::skip]
 const FLEXGEAR_LANDING_EXPERIMENT: ExperimentPlan = ExperimentPlan {
     recorded: &[
-        "fuselage.y",
-        "fuselage.deckClearance",
-        "footR.position.y",
-        "footL.position.y",
-        "fuselage.roll",
-        "fuselage.rollRelativeToDeck",
-        "footR.normalForce",
-        "footL.normalForce",
-        "legR.stressRatio",
-        "legL.stressRatio",
-        "landing.maxSlide",
-        "landing.maxSpread",
+        "fuselage.y", "fuselage.deckClearance", "footR.position.y", "footL.position.y",
+        "fuselage.roll", "fuselage.rollRelativeToDeck", "footR.normalForce", "footL.normalForce",
+        "legR.stressRatio", "legL.stressRatio", "landing.maxSlide", "landing.maxSpread",
         "control.torque",
     ],
     panels: &[
-        Panel {
-            title: "Heights: fuselage centre, its clearance above the deck, feet",
-            y_label: "m",
-            series: &[
-                "fuselage.y",
-                "fuselage.deckClearance",
-                "footR.position.y",
-                "footL.position.y",
-            ],
-        },
-        Panel {
-            title: "Roll: inertial and relative to the deck",
-            y_label: "rad",
-            series: &["fuselage.roll", "fuselage.rollRelativeToDeck"],
-        },
-        Panel {
-            title: "Normal force on each foot",
-            y_label: "N",
-            series: &["footR.normalForce", "footL.normalForce"],
-        },
-        Panel {
-            title: "Stress ratio of each leg (1 = yield)",
-            y_label: "1",
-            series: &["legR.stressRatio", "legL.stressRatio"],
-        },
-        Panel {
-            title: "Slide of the gear and spread of the feet along the deck (largest so far)",
-            y_label: "m",
-            series: &["landing.maxSlide", "landing.maxSpread"],
-        },
+        Panel::new("Heights: fuselage centre, its clearance above the deck, feet", "m", &["fuselage.y", "fuselage.deckClearance", "footR.position.y", "footL.position.y"]),
+        Panel::new("Roll: inertial and relative to the deck", "rad", &["fuselage.roll", "fuselage.rollRelativeToDeck"]),
+        Panel::new("Normal force on each foot", "N", &["footR.normalForce", "footL.normalForce"]),
+        Panel::new("Stress ratio of each leg (1 = yield)", "1", &["legR.stressRatio", "legL.stressRatio"]),
+        Panel::new("Slide of the gear and spread of the feet along the deck (largest so far)", "m", &["landing.maxSlide", "landing.maxSpread"]),
     ],
     summaries: &[
-        Summary {
-            label: "lowest fuselage clearance above the deck [m]",
-            variables: &["fuselage.deckClearance"],
-            from_time: 0.0,
-            measure: Measure::Min,
-        },
-        Summary {
-            label: "peak normal force on a foot [N]",
-            variables: &["footR.normalForce", "footL.normalForce"],
-            from_time: 0.0,
-            measure: Measure::Max,
-        },
-        Summary {
-            label: "maximum stress ratio [1]",
-            variables: &["legR.stressRatio", "legL.stressRatio"],
-            from_time: 0.0,
-            measure: Measure::Max,
-        },
+        Summary::new("lowest fuselage clearance above the deck [m]", Min, &["fuselage.deckClearance"]),
+        Summary::new("peak normal force on a foot [N]", Max, &["footR.normalForce", "footL.normalForce"]),
+        Summary::new("maximum stress ratio [1]", Max, &["legR.stressRatio", "legL.stressRatio"]),
     ],
     // The touchdown and its transients are over within a second.
     plot_until: Some(1.0),
