@@ -41,15 +41,17 @@ from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from coupling import default_fmu_dir  # noqa: E402
 
 # docs/DECK.md §1: FlexGear's roll = -(the ship's roll); the same for its rate and acceleration.
 ROLL_SIGN = -1.0
-# DeckMotion output -> FlexGear input, in this order.
+# DeckMotion output -> FlexGear input and the sign between them, in this order.
 DECK_TO_GEAR = (
-    ("roll", "deck.roll"),
-    ("rollRate", "deck.rollRate"),
-    ("rollAcceleration", "deck.rollAcceleration"),
+    ("roll", "deck.roll", ROLL_SIGN),
+    ("rollRate", "deck.rollRate", ROLL_SIGN),
+    ("rollAcceleration", "deck.rollAcceleration", ROLL_SIGN),
 )
 # FlexGear's `reference.source` value `deck` (an Integer: 1 sinusoid, 2 deck).
 REFERENCE_SOURCE_DECK = 2
@@ -62,12 +64,6 @@ GEAR_RECORDED = (
     "legR.stressRatio",
     "legL.stressRatio",
 )
-
-
-def default_fmu_dir() -> Path:
-    """Where `cargo run --release -p build-fmu` writes the FMUs: `<cargo target dir>/fmu`."""
-    target = os.environ.get("CARGO_TARGET_DIR")
-    return (Path(target) if target else REPO_ROOT / "target") / "fmu"
 
 
 @dataclasses.dataclass
@@ -105,6 +101,11 @@ class _Slave:
         except KeyError as e:
             raise KeyError(f"{e.args[0]!r} is not a variable of {self.description.modelName}") from None
 
+    def set_reals(self, values: dict[str, float]) -> None:
+        """fmi2SetReal of `values`, by name (no call for none)."""
+        if values:
+            self.slave.setReal(self.vr(list(values)), [float(v) for v in values.values()])
+
 
 def run_master(
     flexgear_fmu: str | os.PathLike | None = None,
@@ -122,19 +123,39 @@ def run_master(
 
     `deck_parameters` are Real start values of DeckMotion (e.g. `{"timeOffset": 600.0}`).
     """
-    if not (step_size > 0 and stop_time > 0):
-        raise ValueError(f"run_master: step_size and stop_time must be > 0 (got {step_size}, {stop_time})")
-    fmu_dir = default_fmu_dir()
-    flexgear_fmu = Path(flexgear_fmu or fmu_dir / "FlexGear.fmu")
-    deck_fmu = Path(deck_fmu or fmu_dir / "DeckMotion.fmu")
-    with gear_and_deck(flexgear_fmu, deck_fmu, "deck-coupling-") as (gear, deck):
-        return _co_simulate(gear, deck, stop_time, step_size, input_derivatives, deck_parameters or {}, reference_source)
+    steps = FixedSteps(stop_time, step_size, input_derivatives)
+    with gear_and_deck(flexgear_fmu, "FlexGear", deck_fmu, "deck-coupling-") as (gear, deck):
+        return _co_simulate(gear, deck, steps, deck_parameters or {}, reference_source)
+
+
+@dataclasses.dataclass(frozen=True)
+class FixedSteps:
+    """How a master steps: from 0 to `stop_time` in communication steps of `step_size`, the gear's
+    inputs extrapolated with their derivatives (`input_derivatives`) or held over each step."""
+
+    stop_time: float
+    step_size: float
+    input_derivatives: bool
+
+    def __post_init__(self) -> None:
+        if not (self.step_size > 0 and self.stop_time > 0):
+            raise ValueError(f"step_size and stop_time must be > 0 (got {self.step_size}, {self.stop_time})")
+
+    def points(self) -> np.ndarray:
+        """The communication points t_k = k·h from 0 to `stop_time` (no accumulated rounding)."""
+        return self.step_size * np.arange(int(round(self.stop_time / self.step_size)) + 1)
 
 
 @contextlib.contextmanager
-def gear_and_deck(gear_fmu: Path, deck_fmu: Path, workdir_prefix: str) -> Iterator[tuple[_Slave, _Slave]]:
+def gear_and_deck(
+    gear_fmu: str | os.PathLike | None, gear_model: str, deck_fmu: str | os.PathLike | None, workdir_prefix: str
+) -> Iterator[tuple[_Slave, _Slave]]:
     """The gear (instance `gear`) and DeckMotion (instance `deck`) instantiated from FMUs extracted
-    into a temporary directory; both terminated and freed, the directory removed, afterwards."""
+    into a temporary directory; both terminated and freed, the directory removed, afterwards. An FMU
+    not given is `<gear_model>.fmu` or `DeckMotion.fmu` where build-fmu writes them."""
+    fmu_dir = default_fmu_dir()
+    gear_fmu = Path(gear_fmu or fmu_dir / f"{gear_model}.fmu")
+    deck_fmu = Path(deck_fmu or fmu_dir / "DeckMotion.fmu")
     for path in (gear_fmu, deck_fmu):
         if not path.is_file():
             raise FileNotFoundError(f"{path} does not exist: build it with `cargo run --release -p build-fmu`")
@@ -159,11 +180,14 @@ def gear_and_deck(gear_fmu: Path, deck_fmu: Path, workdir_prefix: str) -> Iterat
 
 
 def deck_transfer(
-    gear: _Slave, deck: _Slave, deck_out: list[int], gear_in: list[int], signs: Sequence[float], input_derivatives: bool
+    gear: _Slave, deck: _Slave, connections: Sequence[tuple[str, str, float]], input_derivatives: bool
 ) -> Callable[[], None]:
-    """The transfer of DeckMotion's outputs `deck_out`, each times its sign, into the gear's inputs
-    `gear_in`; with `input_derivatives`, their exact first derivatives too. Multiplying by ±1 is
-    exact: the gear gets the deck's values bit for bit, signed."""
+    """The transfer of DeckMotion's outputs into the gear's inputs along `connections`, (deck
+    output, gear input, sign) each; with `input_derivatives`, their exact first derivatives too.
+    Multiplying by ±1 is exact: the gear gets the deck's values bit for bit, signed."""
+    deck_out = deck.vr([d for d, _, _ in connections])
+    gear_in = gear.vr([g for _, g, _ in connections])
+    signs = [s for _, _, s in connections]
 
     def pass_deck_motion() -> None:
         gear.slave.setReal(gear_in, [sign * v for sign, v in zip(signs, deck.slave.getReal(deck_out))])
@@ -174,13 +198,21 @@ def deck_transfer(
     return pass_deck_motion
 
 
-def enter_initialization(gear: _Slave, deck: _Slave, stop_time: float) -> None:
-    """Initialization as libcosim does it starts here: both FMUs set up from 0 to `stop_time` and in
-    initialization mode; the caller exits the deck's (no inputs) first, then the gear's with its
-    parameters and the deck's initial motion set."""
+def initialize(
+    gear: _Slave, deck: _Slave, stop_time: float, pass_deck_motion, set_deck: Callable[[], None], set_gear: Callable[[], None]
+) -> None:
+    """Initialization as libcosim does it: both FMUs set up from 0 to `stop_time` and in
+    initialization mode; `set_deck` sets the deck's parameters and the deck (no inputs) leaves
+    initialization mode first; then `set_gear` sets the gear's, the deck's initial motion is passed
+    and the gear leaves it (the landing gear is placed from that motion)."""
     for fmu in (deck, gear):
         fmu.slave.setupExperiment(startTime=0.0, stopTime=stop_time)
         fmu.slave.enterInitializationMode()
+    set_deck()
+    deck.slave.exitInitializationMode()
+    set_gear()
+    pass_deck_motion()
+    gear.slave.exitInitializationMode()
 
 
 def step_jacobi(gear: _Slave, deck: _Slave, time: np.ndarray, pass_deck_motion, record) -> None:
@@ -188,7 +220,6 @@ def step_jacobi(gear: _Slave, deck: _Slave, time: np.ndarray, pass_deck_motion, 
     and record after each step."""
     record(0)
     for k in range(len(time) - 1):
-        # Points are t_k = k·h, steps their differences (no accumulated rounding).
         t, h = time[k], time[k + 1] - time[k]
         for fmu in (gear, deck):
             fmu.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
@@ -197,34 +228,21 @@ def step_jacobi(gear: _Slave, deck: _Slave, time: np.ndarray, pass_deck_motion, 
 
 
 def _co_simulate(
-    gear: _Slave,
-    deck: _Slave,
-    stop_time: float,
-    step_size: float,
-    input_derivatives: bool,
-    deck_parameters: dict[str, float],
-    reference_source: int,
+    gear: _Slave, deck: _Slave, steps: FixedSteps, deck_parameters: dict[str, float], reference_source: int
 ) -> CouplingRun:
-    deck_out = deck.vr([d for d, _ in DECK_TO_GEAR])
-    gear_in = gear.vr([g for _, g in DECK_TO_GEAR])
+    deck_roll = deck.vr(["roll"])
     recorded = gear.vr(GEAR_RECORDED)
+    pass_deck_motion = deck_transfer(gear, deck, DECK_TO_GEAR, steps.input_derivatives)
 
-    pass_deck_motion = deck_transfer(gear, deck, deck_out, gear_in, [ROLL_SIGN] * len(gear_in), input_derivatives)
+    def set_gear() -> None:
+        gear.slave.setInteger(gear.vr(["reference.source"]), [reference_source])
 
-    enter_initialization(gear, deck, stop_time)
-    if deck_parameters:
-        deck.slave.setReal(deck.vr(list(deck_parameters)), [float(v) for v in deck_parameters.values()])
-    deck.slave.exitInitializationMode()
-    gear.slave.setInteger(gear.vr(["reference.source"]), [reference_source])
-    pass_deck_motion()
-    gear.slave.exitInitializationMode()
-
-    steps = int(round(stop_time / step_size))
-    time = step_size * np.arange(steps + 1)
-    rows = np.empty((steps + 1, 1 + len(recorded)))
+    initialize(gear, deck, steps.stop_time, pass_deck_motion, lambda: deck.set_reals(deck_parameters), set_gear)
+    time = steps.points()
+    rows = np.empty((len(time), 1 + len(recorded)))
 
     def record(k: int) -> None:
-        rows[k, 0] = deck.slave.getReal(deck_out[:1])[0]
+        rows[k, 0] = deck.slave.getReal(deck_roll)[0]
         rows[k, 1:] = gear.slave.getReal(recorded)
 
     step_jacobi(gear, deck, time, pass_deck_motion, record)
@@ -303,25 +321,35 @@ def plot_svg(run: CouplingRun, path: str | os.PathLike) -> None:
     Path(path).write_text("\n".join(svg) + "\n")
 
 
+def add_master_arguments(parser: argparse.ArgumentParser, stop_help: str, stop_time: float, step_size: float) -> None:
+    """The options of both masters' command lines: DeckMotion.fmu, stop time, communication step,
+    held inputs; `master_options` maps them to the run function's arguments."""
+    parser.add_argument("--deck", help="DeckMotion.fmu (default: <target>/fmu/DeckMotion.fmu)")
+    parser.add_argument("--stop", type=float, default=stop_time, help=f"{stop_help} [s] (default {stop_time:g})")
+    parser.add_argument("--step", type=float, default=step_size, help=f"communication step [s] (default {step_size:g})")
+    parser.add_argument("--no-derivatives", action="store_true", help="hold the inputs over each step")
+
+
+def master_options(args: argparse.Namespace) -> dict:
+    """The values of `add_master_arguments`'s options, by the run functions' names."""
+    return {
+        "deck_fmu": args.deck,
+        "stop_time": args.stop,
+        "step_size": args.step,
+        "input_derivatives": not args.no_derivatives,
+    }
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--flexgear", help="FlexGear.fmu (default: <target>/fmu/FlexGear.fmu)")
-    parser.add_argument("--deck", help="DeckMotion.fmu (default: <target>/fmu/DeckMotion.fmu)")
-    parser.add_argument("--stop", type=float, default=60.0, help="landing window length [s] (default 60)")
-    parser.add_argument("--step", type=float, default=0.01, help="communication step [s] (default 0.01)")
+    add_master_arguments(parser, "landing window length", stop_time=60.0, step_size=0.01)
     parser.add_argument("--time-offset", type=float, default=0.0, help="DeckMotion's timeOffset: which window of the sea [s]")
-    parser.add_argument("--no-derivatives", action="store_true", help="hold the inputs over each step")
     parser.add_argument("--plot", default="deck_coupling.svg", help="SVG file to write (default deck_coupling.svg)")
     args = parser.parse_args(argv)
     try:
-        run = run_master(
-            args.flexgear,
-            args.deck,
-            stop_time=args.stop,
-            step_size=args.step,
-            input_derivatives=not args.no_derivatives,
-            deck_parameters={"timeOffset": args.time_offset} if args.time_offset else None,
-        )
+        deck_parameters = {"timeOffset": args.time_offset} if args.time_offset else None
+        run = run_master(args.flexgear, deck_parameters=deck_parameters, **master_options(args))
     except (ValueError, FileNotFoundError, KeyError) as e:
         print(f"deck_coupling: error: {e}", file=sys.stderr)
         return 1

@@ -42,25 +42,34 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from deck_coupling import _Slave, deck_transfer, default_fmu_dir, enter_initialization, gear_and_deck, step_jacobi  # noqa: E402
-
-# DeckMotion output -> FlexGearLanding input and the sign between them (docs/LANDING.md §2).
-DECK_TO_GEAR = (
-    ("sway", "deck.x", 1.0),
-    ("heave", "deck.y", -1.0),
-    ("roll", "deck.roll", -1.0),
-    ("swayRate", "deck.xRate", 1.0),
-    ("heaveRate", "deck.yRate", -1.0),
-    ("rollRate", "deck.rollRate", -1.0),
-    ("rollAcceleration", "deck.rollAcceleration", -1.0),
+from coupling import LANDING_DECK_TO_GEAR  # noqa: E402
+from deck_coupling import (  # noqa: E402
+    FixedSteps,
+    _Slave,
+    add_master_arguments,
+    deck_transfer,
+    gear_and_deck,
+    initialize,
+    master_options,
+    step_jacobi,
 )
+
 # DeckMotion's timeOffset [s] of the landing window in the default sea (sea state 6, seed 1):
 # the same as FlexGearLandingOnDeck.ssp's binding (build-fmu/src/ssp.rs, LANDING_TIME_OFFSET).
 DEFAULT_TIME_OFFSET = 100.0
 # FlexGearLanding's `reference.source` (an Integer): 0 level (its default), 2 deck.
 REFERENCE_SOURCE_LEVEL = 0
 
-# What the master records of the gear (Real), besides the two Booleans below.
+# Metrics printed at the end, with their units.
+METRICS = (
+    ("landing.touchdownTime", "s"),
+    ("landing.maxNormalForce", "N"),
+    ("landing.maxStressRatio", "1"),
+    ("landing.maxSlide", "m"),
+    ("landing.maxSpread", "m"),
+    ("landing.maxRollError", "rad"),
+)
+# What the master records of the gear (Real, the metrics last), besides the Booleans below.
 GEAR_RECORDED = (
     "deck.x",
     "deck.y",
@@ -87,12 +96,7 @@ GEAR_RECORDED = (
     "control.torque",
     "control.desiredRoll",
     "stability.margin",
-    "landing.touchdownTime",
-    "landing.maxStressRatio",
-    "landing.maxNormalForce",
-    "landing.maxSlide",
-    "landing.maxSpread",
-    "landing.maxRollError",
+    *(name for name, _ in METRICS),
 )
 GEAR_BOOLEANS = ("footR.inContact", "footL.inContact", "landing.tippedOver")
 # The gear's geometry, read once after initialization (for the drawings).
@@ -104,16 +108,6 @@ GEAR_GEOMETRY = (
     "foot.radius",
 )
 DECK_RECORDED = ("sway", "heave", "roll")
-
-# Metrics printed at the end, with their units.
-METRICS = (
-    ("landing.touchdownTime", "s"),
-    ("landing.maxNormalForce", "N"),
-    ("landing.maxStressRatio", "1"),
-    ("landing.maxSlide", "m"),
-    ("landing.maxSpread", "m"),
-    ("landing.maxRollError", "rad"),
-)
 
 
 @dataclasses.dataclass
@@ -160,34 +154,18 @@ def run_landing(
     `gear_parameters` / `deck_parameters` are further Real start values (e.g.
     `{"init.sinkRate": 1.0}`).
     """
-    if not (step_size > 0 and stop_time > 0):
-        raise ValueError(f"run_landing: step_size and stop_time must be > 0 (got {step_size}, {stop_time})")
-    fmu_dir = default_fmu_dir()
-    landing_fmu = Path(landing_fmu or fmu_dir / "FlexGearLanding.fmu")
-    deck_fmu = Path(deck_fmu or fmu_dir / "DeckMotion.fmu")
-    with gear_and_deck(landing_fmu, deck_fmu, "deck-landing-") as (gear, deck):
+    steps = FixedSteps(stop_time, step_size, input_derivatives)
+    with gear_and_deck(landing_fmu, "FlexGearLanding", deck_fmu, "deck-landing-") as (gear, deck):
         deck_start = {"timeOffset": float(time_offset), **(deck_parameters or {})}
         return _co_simulate(
-            gear,
-            deck,
-            stop_time,
-            step_size,
-            input_derivatives,
-            deck_start,
-            sea_state,
-            passive,
-            reference_source,
-            gear_parameters or {},
-            time_offset,
+            gear, deck, steps, deck_start, sea_state, passive, reference_source, gear_parameters or {}, time_offset
         )
 
 
 def _co_simulate(
     gear: _Slave,
     deck: _Slave,
-    stop_time: float,
-    step_size: float,
-    input_derivatives: bool,
+    steps: FixedSteps,
     deck_parameters: dict[str, float],
     sea_state: int | None,
     passive: bool,
@@ -195,33 +173,28 @@ def _co_simulate(
     gear_parameters: dict[str, float],
     time_offset: float,
 ) -> LandingRun:
-    deck_out = deck.vr([d for d, _, _ in DECK_TO_GEAR])
-    gear_in = gear.vr([g for _, g, _ in DECK_TO_GEAR])
-    signs = [s for _, _, s in DECK_TO_GEAR]
     recorded = gear.vr(GEAR_RECORDED)
     booleans = gear.vr(GEAR_BOOLEANS)
     deck_recorded = deck.vr(DECK_RECORDED)
+    pass_deck_motion = deck_transfer(gear, deck, LANDING_DECK_TO_GEAR, steps.input_derivatives)
 
-    pass_deck_motion = deck_transfer(gear, deck, deck_out, gear_in, signs, input_derivatives)
+    def set_deck() -> None:
+        deck.set_reals(deck_parameters)
+        if sea_state is not None:
+            deck.slave.setInteger(deck.vr(["seaState"]), [int(sea_state)])
 
-    # The deck's initial pose is set in the gear's initialization mode, where the gear is placed.
-    enter_initialization(gear, deck, stop_time)
-    deck.slave.setReal(deck.vr(list(deck_parameters)), [float(v) for v in deck_parameters.values()])
-    if sea_state is not None:
-        deck.slave.setInteger(deck.vr(["seaState"]), [int(sea_state)])
-    deck.slave.exitInitializationMode()
-    gear.slave.setInteger(gear.vr(["reference.source"]), [int(reference_source)])
-    gear.slave.setBoolean(gear.vr(["controller.enabled"]), [not passive])
-    if gear_parameters:
-        gear.slave.setReal(gear.vr(list(gear_parameters)), [float(v) for v in gear_parameters.values()])
-    pass_deck_motion()
-    gear.slave.exitInitializationMode()
+    def set_gear() -> None:
+        gear.slave.setInteger(gear.vr(["reference.source"]), [int(reference_source)])
+        gear.slave.setBoolean(gear.vr(["controller.enabled"]), [not passive])
+        gear.set_reals(gear_parameters)
+
+    # The deck's initial pose is passed in the gear's initialization mode, where the gear is placed.
+    initialize(gear, deck, steps.stop_time, pass_deck_motion, set_deck, set_gear)
     geometry = dict(zip(GEAR_GEOMETRY, gear.slave.getReal(gear.vr(GEAR_GEOMETRY))))
 
-    steps = int(round(stop_time / step_size))
-    time = step_size * np.arange(steps + 1)
+    time = steps.points()
     n_real, n_bool = len(recorded), len(booleans)
-    rows = np.empty((steps + 1, n_real + n_bool + len(deck_recorded)))
+    rows = np.empty((len(time), n_real + n_bool + len(deck_recorded)))
 
     def record(k: int) -> None:
         rows[k, :n_real] = gear.slave.getReal(recorded)
@@ -355,16 +328,13 @@ def print_metrics(run: LandingRun, out=sys.stdout) -> None:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--landing", help="FlexGearLanding.fmu (default: <target>/fmu/FlexGearLanding.fmu)")
-    parser.add_argument("--deck", help="DeckMotion.fmu (default: <target>/fmu/DeckMotion.fmu)")
-    parser.add_argument("--stop", type=float, default=5.0, help="stop time [s] (default 5)")
-    parser.add_argument("--step", type=float, default=0.001, help="communication step [s] (default 0.001)")
+    add_master_arguments(parser, "stop time", stop_time=5.0, step_size=0.001)
     parser.add_argument(
         "--time-offset", type=float, default=DEFAULT_TIME_OFFSET,
         help=f"DeckMotion's timeOffset: which window of the sea [s] (default {DEFAULT_TIME_OFFSET:g})",
     )
     parser.add_argument("--sea-state", type=int, help="DeckMotion's seaState, 2..8 (default: the FMU's, 6)")
     parser.add_argument("--passive", action="store_true", help="passive gear (controller.enabled = false)")
-    parser.add_argument("--no-derivatives", action="store_true", help="hold the inputs over each step")
     parser.add_argument("--plot", help="time plot to write (PNG, SVG or PDF)")
     parser.add_argument("--picture", help="drawing of the gear on the deck at --picture-time (PNG)")
     parser.add_argument("--picture-time", type=float, help="time of --picture [s] (default: the largest stress)")
@@ -375,13 +345,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         run = run_landing(
             args.landing,
-            args.deck,
-            stop_time=args.stop,
-            step_size=args.step,
             time_offset=args.time_offset,
             sea_state=args.sea_state,
             passive=args.passive,
-            input_derivatives=not args.no_derivatives,
+            **master_options(args),
         )
     except (ValueError, FileNotFoundError, KeyError) as e:
         print(f"deck_landing: error: {e}", file=sys.stderr)

@@ -60,7 +60,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import coupling  # noqa: E402
+from coupling import REPO_ROOT, default_fmu_dir  # noqa: E402
 
 # ---- the design (issue 10) ----------------------------------------------------------------
 SEA_STATES = (4, 5, 6)
@@ -97,15 +100,7 @@ GEAR_MODEL = "FlexGearLanding"
 DECK_MODEL = "DeckMotion"
 
 # DeckMotion output -> FlexGearLanding input and the sign between them (DECK.md §1, LANDING.md §2).
-DECK_TO_GEAR = (
-    ("sway", "deck.x", 1.0),
-    ("heave", "deck.y", -1.0),
-    ("roll", "deck.roll", -1.0),
-    ("swayRate", "deck.xRate", 1.0),
-    ("heaveRate", "deck.yRate", -1.0),
-    ("rollRate", "deck.rollRate", -1.0),
-    ("rollAcceleration", "deck.rollAcceleration", -1.0),
-)
+DECK_TO_GEAR = coupling.LANDING_DECK_TO_GEAR
 # The landing metrics of LANDING.md §6 (Real), in the order of the result columns.
 METRICS = (
     ("landing.touchdownTime", "touchdown_time"),
@@ -152,12 +147,6 @@ FMI2_ERROR = 3
 FMI2_FATAL = 4
 # The FMU's last log messages kept with a failed run.
 MESSAGES_KEPT = 3
-
-
-def default_fmu_dir() -> Path:
-    """Where `cargo run --release -p build-fmu` writes the FMUs: `<cargo target dir>/fmu`."""
-    target = os.environ.get("CARGO_TARGET_DIR")
-    return (Path(target) if target else REPO_ROOT / "target") / "fmu"
 
 
 # ---- settings and design ---------------------------------------------------------------------
@@ -903,12 +892,14 @@ def _run_chunks(client, plugin, settings, samples, todo, done, out, extras, prof
     """Submit the chunks still to do; write each as it arrives."""
     from distributed import as_completed
 
-    bar = None
-    if __name__ != "__main__":
-        # Imported (tests, or a user's script): send this module's code to the workers by
-        # value too, so that they need neither this file nor a shared file system.
-        import cloudpickle
+    import cloudpickle
 
+    bar = None
+    # The workers need neither the examples' files nor a shared file system: the code of the
+    # shared module goes by value, and so does this module's when it is imported (tests, or a
+    # user's script; as the main script it goes by value anyway).
+    cloudpickle.register_pickle_by_value(coupling)
+    if __name__ != "__main__":
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
     client.register_plugin(plugin, name=plugin.name)
     records = samples.to_dict("records")
@@ -1226,34 +1217,25 @@ def timing_report(result: StudyResult, settings: Settings) -> str:
 # ---- command line ---------------------------------------------------------------------------------
 
 
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
-    return value
+def _checked(convert: Callable[[str], float], kind: str, rule: str, holds: Callable[[float], bool]):
+    """An argparse `type`: the text as `convert` reads it (`kind` names what it must be), refused
+    unless the value `holds` (`rule` says how)."""
+
+    def parse(text: str):
+        try:
+            value = convert(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be {kind}, got {text!r}") from None
+        if not holds(value):
+            raise argparse.ArgumentTypeError(f"must be {rule}, got {text}")
+        return value
+
+    return parse
 
 
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0, got {value}")
-    return value
-
-
-def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
-    if not (value > 0 and math.isfinite(value)):
-        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
-    return value
+_positive_int = _checked(int, "a whole number", ">= 1", lambda value: value >= 1)
+_seed = _checked(int, "a whole number", ">= 0", lambda value: value >= 0)
+_positive_float = _checked(float, "a number", "> 0", lambda value: value > 0 and math.isfinite(value))
 
 
 def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
