@@ -284,12 +284,22 @@ pub(crate) fn check(name: &'static str, value: f64, rule: Rule) -> Result<(), Pa
     }
 }
 
+/// [`check`] of each `(name, value, rule)` in turn: the first broken rule.
+pub(crate) fn check_all(checks: &[(&'static str, f64, Rule)]) -> Result<(), ParamError> {
+    checks
+        .iter()
+        .try_for_each(|&(name, value, rule)| check(name, value, rule))
+}
+
 impl FuselageParams {
     /// Mass, radius and inertia finite and positive.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check("fuselage.mass", self.mass, Rule::Positive)?;
-        check("fuselage.radius", self.radius, Rule::Positive)?;
-        check("fuselage.inertia", self.inertia, Rule::Positive)
+        use Rule::*;
+        check_all(&[
+            ("fuselage.mass", self.mass, Positive),
+            ("fuselage.radius", self.radius, Positive),
+            ("fuselage.inertia", self.inertia, Positive),
+        ])
     }
 }
 
@@ -298,17 +308,19 @@ impl LegParams {
     /// non-negative, angles finite.
     pub fn validate(&self) -> Result<(), ParamError> {
         use Rule::*;
-        check("leg.length", self.length, Positive)?;
-        check("leg.thickness", self.thickness, Positive)?;
-        check("leg.width", self.width, Positive)?;
-        check("leg.links", f64::from(self.links), AtLeastOne)?;
-        check("leg.youngsModulus", self.youngs_modulus, Positive)?;
-        check("leg.density", self.density, Positive)?;
-        check("leg.yieldStrength", self.yield_strength, Positive)?;
-        check("leg.safetyFactor", self.safety_factor, Positive)?;
-        check("leg.dampingRatio", self.damping_ratio, NonNegative)?;
-        check("leg.attachAngle", self.attach_angle, Finite)?;
-        check("leg.splayAngle", self.splay_angle, Finite)
+        check_all(&[
+            ("leg.length", self.length, Positive),
+            ("leg.thickness", self.thickness, Positive),
+            ("leg.width", self.width, Positive),
+            ("leg.links", f64::from(self.links), AtLeastOne),
+            ("leg.youngsModulus", self.youngs_modulus, Positive),
+            ("leg.density", self.density, Positive),
+            ("leg.yieldStrength", self.yield_strength, Positive),
+            ("leg.safetyFactor", self.safety_factor, Positive),
+            ("leg.dampingRatio", self.damping_ratio, NonNegative),
+            ("leg.attachAngle", self.attach_angle, Finite),
+            ("leg.splayAngle", self.splay_angle, Finite),
+        ])
     }
 
     /// The stress-limited tip slope of one link of this leg under a pure end
@@ -342,14 +354,13 @@ impl LegParams {
 impl ControllerParams {
     /// Gains and torque limit must be finite and non-negative.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check("controller.lambda", self.lambda, Rule::NonNegative)?;
-        check("controller.kd", self.kd, Rule::NonNegative)?;
-        check("controller.kp", self.kp, Rule::NonNegative)?;
-        check(
-            "controller.torqueLimit",
-            self.torque_limit,
-            Rule::NonNegative,
-        )
+        use Rule::*;
+        check_all(&[
+            ("controller.lambda", self.lambda, NonNegative),
+            ("controller.kd", self.kd, NonNegative),
+            ("controller.kp", self.kp, NonNegative),
+            ("controller.torqueLimit", self.torque_limit, NonNegative),
+        ])
     }
 }
 
@@ -364,22 +375,25 @@ impl ReferenceParams {
 impl SolverParams {
     /// Tolerances in (0, 1), maximum step positive.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check(
-            "solver.relativeTolerance",
-            self.relative_tolerance,
-            Rule::Positive,
-        )?;
-        check(
-            "solver.relativeTolerance",
-            self.relative_tolerance,
-            Rule::BelowOne,
-        )?;
-        check(
-            "solver.absoluteTolerance",
-            self.absolute_tolerance,
-            Rule::Positive,
-        )?;
-        check("solver.maxStep", self.max_step, Rule::Positive)
+        use Rule::*;
+        check_all(&[
+            (
+                "solver.relativeTolerance",
+                self.relative_tolerance,
+                Positive,
+            ),
+            (
+                "solver.relativeTolerance",
+                self.relative_tolerance,
+                BelowOne,
+            ),
+            (
+                "solver.absoluteTolerance",
+                self.absolute_tolerance,
+                Positive,
+            ),
+            ("solver.maxStep", self.max_step, Positive),
+        ])
     }
 
     /// These settings with `relative_tolerance` replaced by `tolerance` (the
@@ -399,14 +413,16 @@ impl Params {
         use Rule::*;
         self.fuselage.validate()?;
         self.leg.validate()?;
-        check("environment.gravity", self.gravity, Finite)?;
         let i = &self.init;
-        check("init.roll", i.roll, Finite)?;
-        check("init.rollRate", i.roll_rate, Finite)?;
-        check("init.legR.q1", i.leg_r[0], Finite)?;
-        check("init.legR.q2", i.leg_r[1], Finite)?;
-        check("init.legL.q1", i.leg_l[0], Finite)?;
-        check("init.legL.q2", i.leg_l[1], Finite)?;
+        check_all(&[
+            ("environment.gravity", self.gravity, Finite),
+            ("init.roll", i.roll, Finite),
+            ("init.rollRate", i.roll_rate, Finite),
+            ("init.legR.q1", i.leg_r[0], Finite),
+            ("init.legR.q2", i.leg_r[1], Finite),
+            ("init.legL.q1", i.leg_l[0], Finite),
+            ("init.legL.q2", i.leg_l[1], Finite),
+        ])?;
         self.controller.validate()?;
         self.reference.validate()?;
         self.solver.validate()
