@@ -5,6 +5,7 @@
 mod landing_support;
 
 use flexgear::landing::kinematics::{FUSELAGE_COORDINATES, ROLL, X, Y};
+use flexgear::landing::params::InitialParams;
 use flexgear::landing::{LandingOutputs, LandingParams, LandingPlant};
 use flexgear::model::Ramp;
 use flexgear::solver::stiff::StiffSystem;
@@ -300,13 +301,17 @@ const PLACEMENT_TOL: f64 = 1e-12;
 
 #[test]
 fn start_puts_the_lower_foot_at_the_clearance_on_a_rolled_offset_deck() {
-    let mut p = LandingParams::default();
-    p.init.roll = 0.2;
-    p.init.offset = 0.3;
-    p.init.clearance = 0.04;
-    p.init.lateral_velocity = 0.4;
-    p.init.sink_rate = 0.6;
-    p.init.roll_rate = -0.3;
+    let p = LandingParams {
+        init: InitialParams {
+            clearance: 0.04,
+            sink_rate: 0.6,
+            lateral_velocity: 0.4,
+            offset: 0.3,
+            roll: 0.2,
+            roll_rate: -0.3,
+        },
+        ..LandingParams::default()
+    };
     let mut plant = LandingPlant::new(&p).unwrap();
     let constant = |value| ramp(value, 0.0, 0.0);
     plant.inputs.deck_x = constant(1.0);
