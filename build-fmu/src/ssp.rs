@@ -188,7 +188,7 @@ pub const FLEXGEAR_ON_DECK: SystemStructure = SystemStructure {
 /// (2 makes the fuselage follow the deck's roll instead).
 const REFERENCE_SOURCE_LEVEL: i64 = 0;
 
-/// DeckMotion's `timeOffset` of the landing window [s]: the 5 s from
+/// DeckMotion's `timeOffset` of the landing window \[s\]: the 5 s from
 /// this time of the default sea (sea state 6, seed 1) in which the landing
 /// of `examples/deck_landing.py` and `tests/python/test_landing_coupling.py`
 /// is measured (docs/COUPLING_LANDING.md).

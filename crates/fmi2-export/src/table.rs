@@ -5,7 +5,7 @@
 //!
 //! - `vr::NAME`, the value-reference constants;
 //! - `VARIABLES`, the [`Variable`](crate::variable::Variable)s of the
-//!   model's [`ModelInfo`](crate::variable::ModelInfo) (and so of
+//!   model's [`ModelInfo`] (and so of
 //!   `modelDescription.xml`, its `min`/`max` and the GUID);
 //! - the model's [`Table`] implementation (with `info = NAME;`, the
 //!   model's `ModelInfo` static, whose `variables` are `VARIABLES`);
@@ -45,7 +45,7 @@ use crate::model::ModelError;
 use crate::variable::ModelInfo;
 
 /// What a model's variable table gives the layer: the description and
-/// where each variable lives. [`variable_table!`] implements it.
+/// where each variable lives. [`variable_table!`](crate::variable_table) implements it.
 pub trait Table: Sized + 'static {
     /// The one variable table, sorted by value reference.
     fn info() -> &'static ModelInfo;
