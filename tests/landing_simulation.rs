@@ -383,3 +383,140 @@ fn active_gear_levels_on_rolling_deck_where_passive_follows() {
     assert!(passive > FOLLOWS, "{passive}");
     assert!(active_stress < 1.0);
 }
+
+// ------------------------------------------------------------ interpolating advances
+
+/// The communication step of an importer \[s\].
+const COMMUNICATION_STEP: f64 = 1e-3;
+/// Positions at every communication point against a run at tolerance
+/// 1e-12 \[m\]: the accuracy target for the default landing
+/// (measured: 2.3e-7 m; the dense output is of order 3, within the
+/// tolerance of 1e-6).
+const INTERPOLATED_POSITION_TOL: f64 = 1e-6;
+/// Steps an interpolating 1-ms run may take beyond one advance over the
+/// whole landing: the restarts after the metrics engage or after a step
+/// is shortened by the end of the run (measured: 716 against 719).
+const EXTRA_STEP_FRACTION: f64 = 0.05;
+
+/// `sim` advanced in communication steps to `stop`, interpolating.
+fn interpolate_to(
+    sim: &mut LandingSimulation,
+    stop: f64,
+    mut each: impl FnMut(&LandingSimulation),
+) {
+    let start = sim.time();
+    let n = ((stop - start) / COMMUNICATION_STEP).round() as usize;
+    for k in 1..=n {
+        sim.advance_interpolating(start + k as f64 * COMMUNICATION_STEP)
+            .expect("integration succeeds");
+        each(sim);
+    }
+}
+
+#[test]
+fn interpolating_advances_take_the_natural_steps_and_stay_accurate() {
+    let p = LandingParams::default();
+    let mut whole = LandingSimulation::new(p, 0.0).unwrap();
+    whole.advance_to(5.0).unwrap();
+    let natural = whole.integrator().stats().accepted_steps as f64;
+    let mut reference = LandingSimulation::new(
+        LandingParams {
+            solver: flexgear::model::params::SolverParams {
+                relative_tolerance: 1e-12,
+                absolute_tolerance: 1e-12,
+                ..p.solver
+            },
+            ..p
+        },
+        0.0,
+    )
+    .unwrap();
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    let mut worst: f64 = 0.0;
+    interpolate_to(&mut sim, 5.0, |sim| {
+        reference.advance_to(sim.time()).unwrap();
+        let (a, b) = (sim.state(), reference.state());
+        worst = worst.max((a[0] - b[0]).abs()).max((a[1] - b[1]).abs());
+    });
+    assert!(
+        worst < INTERPOLATED_POSITION_TOL,
+        "positions off by {worst:e} m"
+    );
+    let steps = sim.integrator().stats().accepted_steps as f64;
+    assert!(
+        steps <= natural * (1.0 + EXTRA_STEP_FRACTION),
+        "{steps} steps against {natural} in one advance"
+    );
+    assert_eq!(sim.time(), 5.0);
+}
+
+/// What 100 N of thrust must have lifted the fuselage in 10 ms on the deck
+/// \[m\] (measured 0.24 mm): a hundred times the agreement above, so an
+/// integrator that kept its step ahead (computed without the thrust)
+/// fails.
+const THRUST_LIFT_MIN: f64 = 1e-4;
+
+#[test]
+fn an_input_change_restarts_the_integrator_at_the_reported_time() {
+    let mut sim = LandingSimulation::new(LandingParams::default(), 0.0).unwrap();
+    interpolate_to(&mut sim, 0.3, |_| ());
+    let (unchanged, mut exact) = (sim.clone(), sim.clone());
+    let thrust = Ramp {
+        value: 100.0,
+        slope: 0.0,
+        origin: 0.3,
+    };
+    for s in [&mut sim, &mut exact] {
+        s.inputs_mut().thrust = thrust;
+    }
+    let mut unchanged = unchanged;
+    sim.advance_interpolating(0.31).unwrap();
+    exact.advance_to(0.31).unwrap();
+    unchanged.advance_interpolating(0.31).unwrap();
+    let lift = |s: &LandingSimulation| s.state()[1];
+    // The thrust acts from 0.3 s on (the step ahead computed without it is
+    // dropped): as in a run that lands exactly, to the tolerance.
+    assert!((lift(&sim) - lift(&exact)).abs() < INTERPOLATED_POSITION_TOL);
+    // (It lifts the fuselage 0.24 mm in the 10 ms, unloading the feet.)
+    assert!(lift(&sim) - lift(&unchanged) > THRUST_LIFT_MIN);
+}
+
+#[test]
+fn a_state_saved_ahead_of_the_integrator_continues_bit_for_bit() {
+    let mut sim = LandingSimulation::new(LandingParams::default(), 0.0).unwrap();
+    interpolate_to(&mut sim, 0.3, |_| ());
+    let snapshot = sim.snapshot();
+    assert!(
+        snapshot.ahead.is_some(),
+        "the integrator runs ahead at rest"
+    );
+    let mut restored = LandingSimulation::from_snapshot(snapshot).unwrap();
+    assert_eq!(restored.state(), sim.state());
+    interpolate_to(&mut sim, 0.6, |_| ());
+    interpolate_to(&mut restored, 0.6, |_| ());
+    assert_eq!(restored.snapshot(), sim.snapshot());
+}
+
+#[test]
+fn the_metrics_never_hold_a_sample_from_ahead_of_the_reported_time() {
+    let mut p = LandingParams::default();
+    p.activation.engage = Engage::AtTouchdown;
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    let mut touched = false;
+    interpolate_to(&mut sim, 0.3, |sim| {
+        let m = sim.metrics();
+        if m.touched_down() {
+            assert!(
+                m.touchdown_time <= sim.time(),
+                "touchdown {} at {}",
+                m.touchdown_time,
+                sim.time()
+            );
+            touched = true;
+        }
+        if let Some(engaged) = sim.engaged_at() {
+            assert!(engaged <= sim.time());
+        }
+    });
+    assert!(touched);
+}

@@ -239,27 +239,27 @@ impl LandingPlant {
     /// Moves the bodies to `q`, `q̇` of `y` with `q̈ = 0` (their
     /// accelerations are then the velocity-product terms `J̇ q̇`).
     pub fn update_kinematics(&mut self, y: &[f64]) {
-        let layout = self.layout;
-        self.kinematics.update(
-            &self.mounts,
-            &self.chain,
-            &y[layout.q()],
-            &y[layout.qd()],
-            None,
-        );
+        self.move_bodies(y, None);
     }
 
     /// Gives the bodies at `y` the true accelerations, from the `q̈` of the
     /// last [`LandingPlant::evaluate`] (which must have been at `y`).
     pub fn accelerate_bodies(&mut self, y: &[f64]) {
+        let qdd = std::mem::take(&mut self.dynamics.generalized);
+        self.move_bodies(y, Some(&qdd));
+        self.dynamics.generalized = qdd;
+    }
+
+    /// The bodies at `q`, `q̇` of `y`, moving with `q̈ = accelerations`
+    /// (`None`: 0).
+    fn move_bodies(&mut self, y: &[f64], accelerations: Option<&[f64]>) {
         let layout = self.layout;
-        let qdd = &self.dynamics.generalized;
         self.kinematics.update(
             &self.mounts,
             &self.chain,
             &y[layout.q()],
             &y[layout.qd()],
-            Some(qdd),
+            accelerations,
         );
     }
 
@@ -318,13 +318,7 @@ impl LandingPlant {
     /// `-M a`) and `M` is left as it was.
     fn assemble(&mut self, t: f64, y: &[f64], accelerations: Option<&[f64]>) {
         let layout = self.layout;
-        self.kinematics.update(
-            &self.mounts,
-            &self.chain,
-            &y[layout.q()],
-            &y[layout.qd()],
-            accelerations,
-        );
+        self.move_bodies(y, accelerations);
         let (q, qd) = (&y[layout.q()], &y[layout.qd()]);
         let p = &self.params;
         let centre = Vector2::new(q[X], q[Y]);

@@ -33,7 +33,7 @@ use super::outputs::LandingOutputs;
 use super::params::{Engage, LandingParams, ReferenceParams};
 use super::plant::{LandingError, LandingPlant};
 use crate::model::params::{ControllerParams, ParamError, SolverParams};
-use crate::solver::stiff::{Rodas4, SavedStep, StepMemory, StiffSystem};
+use crate::solver::stiff::{Rodas4, SavedStep, StepMemory, StiffSystem, Stop};
 use crate::solver::{SolverError, Tolerances};
 use serde::{Deserialize, Serialize};
 
@@ -306,9 +306,12 @@ impl LandingSimulation {
             engaged_at: self.plant.engaged_at,
         };
         self.plant.discrete_until = end;
-        let advanced =
-            self.integrator
-                .advance_past(&mut self.plant, &mut self.time, &mut self.state, end);
+        let advanced = self.integrator.advance_to(
+            &mut self.plant,
+            &mut self.time,
+            &mut self.state,
+            Stop::Past(end),
+        );
         self.plant.discrete_until = f64::INFINITY;
         advanced?;
         if self.time > end {

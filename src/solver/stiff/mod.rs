@@ -141,7 +141,7 @@ mod rodas4;
 mod tableau;
 
 pub use rodas4::{
-    InvalidTolerances, MalformedStep, PreviousStep, Rodas4, SavedStep, StepMemory, StiffStats,
+    InvalidTolerances, MalformedStep, PreviousStep, Rodas4, SavedStep, StepMemory, StiffStats, Stop,
 };
 
 /// A first-order system `y' = f(t, y)` for the stiff integrator.

@@ -177,7 +177,28 @@ struct Work {
     step_times: Option<(f64, f64)>,
 }
 
-/// How an advance ends.
+/// Where [`Rodas4::advance_to`] stops; a plain `f64` end time converts to
+/// [`Stop::At`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Stop {
+    /// Exactly at this time: the last step is shortened to land on it.
+    At(f64),
+    /// At the end of the first step that reaches or passes this time, with
+    /// the steps the error control chooses (none shortened to land). The
+    /// last step and its dense output are then [`Rodas4::last_step`], from
+    /// which the state at the time is interpolated (order 3, within the
+    /// tolerance): a master that steps an unchanged system in short
+    /// communication steps gets them for the price of the natural steps.
+    Past(f64),
+}
+
+impl From<f64> for Stop {
+    fn from(end: f64) -> Self {
+        Stop::At(end)
+    }
+}
+
+/// How an advance ends (the kind of [`Stop`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Ending {
     /// Exactly at the end time.
@@ -285,7 +306,7 @@ impl Rodas4 {
     }
 
     /// The last accepted step as a plain value, to save with a state that
-    /// interpolates in it (after [`Rodas4::advance_past`]).
+    /// interpolates in it (after an advance to [`Stop::Past`]).
     pub fn save_last_step(&self) -> Option<SavedStep> {
         let (t_start, t) = self.work.step_times?;
         Some(SavedStep {
@@ -324,10 +345,12 @@ impl Rodas4 {
         Ok(())
     }
 
-    /// Advances `(t, y)` to exactly `end` with error control.
+    /// Advances `(t, y)` with error control to `stop`: exactly to an end
+    /// time (a plain `f64`, [`Stop::At`]), or through the first step that
+    /// reaches it ([`Stop::Past`]).
     ///
-    /// The last step lands on `end` (`*t == end` on return), never beyond
-    /// it: a remainder up to `LANDING_STRETCH` = 1.1 steps (and at most
+    /// At an end time the last step lands on `end` (`*t == end` on
+    /// return), never beyond it: a remainder up to `LANDING_STRETCH` = 1.1 steps (and at most
     /// `max_step`) is taken in one step, one of up to two steps is split
     /// into two equal halves, so the last step is never tiny. The step size
     /// is remembered across calls (a step shortened to land does not shrink
@@ -382,46 +405,12 @@ impl Rodas4 {
         system: &mut S,
         t: &mut f64,
         y: &mut [f64],
-        end: f64,
+        stop: impl Into<Stop>,
     ) -> Result<(), SolverError<S::Error>> {
-        self.advance(system, t, y, end, Ending::Land)
-    }
-
-    /// Advances `(t, y)` with error control until `t ≥ end`, with the
-    /// steps the error control chooses: the last step ends at or beyond
-    /// `end`, none is shortened to land on it. The last step and its dense
-    /// output are then [`Rodas4::last_step`], from which the state at `end`
-    /// is interpolated (order 3, within the tolerance); a master that steps
-    /// an unchanged system in short communication steps gets them for the
-    /// price of the natural steps. Otherwise as [`Rodas4::advance_to`].
-    ///
-    /// # Errors
-    ///
-    /// As [`Rodas4::advance_to`].
-    ///
-    /// # Panics
-    ///
-    /// As [`Rodas4::advance_to`].
-    pub fn advance_past<S: StiffSystem>(
-        &mut self,
-        system: &mut S,
-        t: &mut f64,
-        y: &mut [f64],
-        end: f64,
-    ) -> Result<(), SolverError<S::Error>> {
-        self.advance(system, t, y, end, Ending::Pass)
-    }
-
-    /// The stepping loop of [`Rodas4::advance_to`] and
-    /// [`Rodas4::advance_past`].
-    fn advance<S: StiffSystem>(
-        &mut self,
-        system: &mut S,
-        t: &mut f64,
-        y: &mut [f64],
-        end: f64,
-        ending: Ending,
-    ) -> Result<(), SolverError<S::Error>> {
+        let (end, ending) = match stop.into() {
+            Stop::At(end) => (end, Ending::Land),
+            Stop::Past(end) => (end, Ending::Pass),
+        };
         self.check_dimensions(system, y);
         if !end.is_finite() || end < *t {
             return Err(SolverError::InvalidEndTime { t: *t, end });
