@@ -41,6 +41,34 @@ pub struct LandingInputs {
 }
 
 impl LandingInputs {
+    /// Every input, in declaration order.
+    fn ramps(&self) -> [&Ramp; 13] {
+        [
+            &self.deck_x,
+            &self.deck_y,
+            &self.deck_roll,
+            &self.deck_x_rate,
+            &self.deck_y_rate,
+            &self.deck_roll_rate,
+            &self.deck_roll_acceleration,
+            &self.thrust,
+            &self.lateral_force,
+            &self.torque,
+            &self.reference_roll,
+            &self.reference_roll_rate,
+            &self.reference_roll_acceleration,
+        ]
+    }
+
+    /// Whether every input is the same function of time in both
+    /// ([`Ramp::same_signal`]).
+    pub fn same_signals(&self, other: &LandingInputs) -> bool {
+        self.ramps()
+            .iter()
+            .zip(other.ramps())
+            .all(|(a, b)| a.same_signal(b))
+    }
+
     /// The deck line at time `t`.
     pub fn deck(&self, t: f64) -> Deck {
         Deck::new(

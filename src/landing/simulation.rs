@@ -16,13 +16,15 @@
 //!   end time: the last step is shortened to reach it.
 //! - [`LandingSimulation::advance_interpolating`] lets the integrator take
 //!   its natural step past the end time and reports the state there from
-//!   the step's dense output (order 3, within the tolerance). While
-//!   nothing that `f` depends on changes (the inputs, the parameters, the
-//!   engage time), the next call continues from the integrator's own
-//!   point, so a master stepping at 1 ms pays for the ~7 ms steps the
-//!   landing needs rather than for 1-ms steps. Anything changed, and the
-//!   integrator restarts from the reported state (as CVODE-based FMUs
-//!   re-initialize at a communication point). The discrete states follow
+//!   the step's dense output (order 3, within the tolerance), as long as
+//!   nothing that `f` depends on (the inputs as functions of time, the
+//!   parameters, the engage time) has changed since the last advance: the
+//!   next call continues from the integrator's own point, so a master
+//!   stepping an unchanged model at 1 ms pays for the ~7 ms steps the
+//!   landing needs rather than for 1-ms steps. After a change it
+//!   restarts from the reported state and lands on the end time exactly,
+//!   as `advance_to` does (an input that changes at every communication
+//!   point gains nothing from a step past it). The discrete states follow
 //!   the reported time: the metrics take the sample at each reported time
 //!   and at each step's end once the reported time has passed it, never
 //!   one from ahead of it.
@@ -51,22 +53,30 @@ pub struct LandingSnapshot {
     /// `t_engage`.
     pub engaged_at: Option<f64>,
     pub metrics: LandingMetrics,
-    /// While the integrator is ahead of the reported time: that time, the
-    /// conditions of the step, and the step with its dense output. `time`
-    /// and `state` are then the integrator's point, the step's end.
-    pub ahead: Option<(Ahead, SavedStep)>,
+    /// The conditions of the last advance (interpolating advances run
+    /// ahead only while they stay the same).
+    pub conditions: Option<Conditions>,
+    /// While the integrator is ahead of the reported time: that time, and
+    /// the step with its dense output. `time` and `state` are then the
+    /// integrator's point, the step's end.
+    pub ahead: Option<(f64, SavedStep)>,
 }
 
-/// The integrator has run past the reported time, in a step computed
-/// under these conditions.
+/// What `f` depends on besides `(t, y)`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Ahead {
-    /// The reported time \[s\], inside the integrator's last step.
-    pub time: f64,
-    /// What `f` depended on during the step.
+pub struct Conditions {
     pub inputs: LandingInputs,
     pub params: LandingParams,
     pub engaged_at: Option<f64>,
+}
+
+impl Conditions {
+    /// Whether `f` is the same function of `(t, y)` under both.
+    fn same(&self, other: &Conditions) -> bool {
+        self.inputs.same_signals(&other.inputs)
+            && self.params == other.params
+            && self.engaged_at == other.engaged_at
+    }
 }
 
 /// A running landing.
@@ -77,8 +87,10 @@ pub struct LandingSimulation {
     time: f64,
     state: Vec<f64>,
     integrator: Rodas4,
-    /// Set while the integrator is ahead of the reported time.
-    ahead: Option<Ahead>,
+    /// The conditions of the last interpolating advance.
+    conditions: Option<Conditions>,
+    /// The reported time while the integrator is ahead of it.
+    ahead: Option<f64>,
     /// The reported state while ahead (allocated once).
     reported: Vec<f64>,
 }
@@ -115,6 +127,7 @@ impl LandingSimulation {
             reported: vec![0.0; plant.dimension()],
             plant,
             integrator,
+            conditions: None,
             ahead: None,
         };
         simulation.reinitialize()?;
@@ -129,6 +142,7 @@ impl LandingSimulation {
         let t = self.time();
         self.time = t;
         self.ahead = None;
+        self.conditions = None;
         self.state = self.plant.initial_state(t);
         self.plant.metrics = LandingMetrics::default();
         self.plant.engaged_at = match self.plant.params.activation.engage {
@@ -154,12 +168,13 @@ impl LandingSimulation {
             time: snapshot.time,
             state: snapshot.state,
             integrator,
+            conditions: snapshot.conditions,
             ahead: None,
         };
         if let Some((ahead, step)) = snapshot.ahead {
             let fits = step.t == simulation.time
-                && step.t_start <= ahead.time
-                && ahead.time < step.t
+                && step.t_start <= ahead
+                && ahead < step.t
                 && step.y == simulation.state;
             if !fits {
                 return Err(LandingError::MalformedSnapshot);
@@ -169,7 +184,7 @@ impl LandingSimulation {
                 .restore_last_step(&step)
                 .map_err(|_| LandingError::MalformedSnapshot)?;
             simulation.ahead = Some(ahead);
-            simulation.interpolate(ahead.time);
+            simulation.interpolate(ahead);
         }
         Ok(simulation)
     }
@@ -184,6 +199,7 @@ impl LandingSimulation {
             integrator: self.integrator.memory(),
             engaged_at: self.plant.engaged_at,
             metrics: self.plant.metrics,
+            conditions: self.conditions,
             ahead: self.ahead.map(|ahead| {
                 let step = self
                     .integrator
@@ -204,7 +220,7 @@ impl LandingSimulation {
 
     /// The reported time \[s\].
     pub fn time(&self) -> f64 {
-        self.ahead.map_or(self.time, |a| a.time)
+        self.ahead.unwrap_or(self.time)
     }
 
     /// `y` at the reported time.
@@ -284,27 +300,31 @@ impl LandingSimulation {
     }
 
     /// Advances the reported time to `end`, the integrator stepping past it
-    /// when its step is longer (see the module documentation). On failure
-    /// the state stays at the last accepted time, reported there.
+    /// when its step is longer and nothing has changed since the last
+    /// advance (see the module documentation); after a change it lands on
+    /// `end` exactly, as [`LandingSimulation::advance_to`]. On failure the
+    /// state stays at the last accepted time, reported there.
     pub fn advance_interpolating(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
         self.check_end(end)?;
-        if let Some(ahead) = self.ahead {
-            if !self.unchanged_since(&ahead) {
-                self.restart_at_report();
-            } else if end < self.time {
-                return self.report(end);
-            } else {
-                // The step's end is reached: its discrete update is due.
-                self.ahead = None;
-                self.accept_at_point()?;
-            }
-        }
-        let conditions = Ahead {
-            time: end,
+        let conditions = Conditions {
             inputs: self.plant.inputs,
             params: self.plant.params,
             engaged_at: self.plant.engaged_at,
         };
+        let steady = self.conditions.is_some_and(|c| c.same(&conditions));
+        self.conditions = Some(conditions);
+        if !steady {
+            self.restart_at_report();
+            return self.advance_to(end);
+        }
+        if self.ahead.is_some() {
+            if end < self.time {
+                return self.report(end);
+            }
+            // The step's end is reached: its discrete update is due.
+            self.ahead = None;
+            self.accept_at_point()?;
+        }
         self.plant.discrete_until = end;
         let advanced = self.integrator.advance_to(
             &mut self.plant,
@@ -315,7 +335,7 @@ impl LandingSimulation {
         self.plant.discrete_until = f64::INFINITY;
         advanced?;
         if self.time > end {
-            self.ahead = Some(conditions);
+            self.ahead = Some(end);
             self.report(end)
         } else {
             Ok(())
@@ -332,18 +352,11 @@ impl LandingSimulation {
         }
     }
 
-    /// Whether `f` still depends on what it did during the step ahead.
-    fn unchanged_since(&self, ahead: &Ahead) -> bool {
-        ahead.inputs == self.plant.inputs
-            && ahead.params == self.plant.params
-            && ahead.engaged_at == self.plant.engaged_at
-    }
-
     /// The reported state becomes the integrator's point (nothing happens
     /// when the integrator is not ahead).
     fn restart_at_report(&mut self) {
         if let Some(ahead) = self.ahead.take() {
-            self.time = ahead.time;
+            self.time = ahead;
             self.state.copy_from_slice(&self.reported);
         }
     }
@@ -351,9 +364,7 @@ impl LandingSimulation {
     /// Reports `end` (inside the step ahead, before its end): the state
     /// interpolated there and its discrete update.
     fn report(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
-        if let Some(ahead) = self.ahead.as_mut() {
-            ahead.time = end;
-        }
+        self.ahead = Some(end);
         self.interpolate(end);
         self.plant
             .accept(end, &self.reported)
@@ -381,7 +392,7 @@ impl LandingSimulation {
     /// Every output at the current state.
     pub fn outputs(&mut self) -> Result<LandingOutputs, LandingError> {
         let (time, state) = match self.ahead {
-            Some(ahead) => (ahead.time, &self.reported),
+            Some(ahead) => (ahead, &self.reported),
             None => (self.time, &self.state),
         };
         self.plant.outputs(time, state)

@@ -37,6 +37,15 @@ impl Ramp {
         self.slope = slope;
     }
 
+    /// Whether `self` and `other` are the same function of time: a
+    /// constant's origin does not matter (an importer that sets an
+    /// unchanged value again changes nothing).
+    pub fn same_signal(&self, other: &Ramp) -> bool {
+        self.value == other.value
+            && self.slope == other.slope
+            && (self.slope == 0.0 || self.origin == other.origin)
+    }
+
     /// From time `t` on, the line through the value at `t` with `slope`
     /// (an input's derivative given at a communication point).
     pub fn continue_with_slope(&mut self, t: f64, slope: f64) {

@@ -269,14 +269,21 @@ impl<'a> AcceptedStep<'a> {
 
     /// The state at `time` (within `[t_start, t]`; outside it this
     /// extrapolates the cubic) into `out`:
-    /// `y(t₀ + s h) = (1 − s) y₀ + s (y₁ + (1 − s)(w₁ + s w₂))`. Exact at
-    /// both ends; error `O(h⁴)` in between.
+    /// `y(t₀ + s h) = y₀ + s ((y₁ − y₀) + (1 − s)(w₁ + s w₂))`, the form of
+    /// `(1 − s) y₀ + s (y₁ + (1 − s)(w₁ + s w₂))` that keeps a component
+    /// that did not move (`y₁ = y₀`, `w = 0`: a held coordinate) exactly
+    /// where it was. Exact at both ends (`s = 1` gives `y₁` itself); error
+    /// `O(h⁴)` in between.
     pub fn interpolate(&self, time: f64, out: &mut [f64]) {
+        if time == self.t {
+            out.copy_from_slice(self.y);
+            return;
+        }
         let s = (time - self.t_start) / (self.t - self.t_start);
         let [w1, w2] = self.dense;
         for ((((o, y0), y1), a), b) in out.iter_mut().zip(self.y_start).zip(self.y).zip(w1).zip(w2)
         {
-            *o = (1.0 - s) * y0 + s * (y1 + (1.0 - s) * (a + s * b));
+            *o = y0 + s * ((y1 - y0) + (1.0 - s) * (a + s * b));
         }
     }
 
