@@ -400,7 +400,9 @@ fn deck_inputs_are_extrapolated_with_their_derivatives() {
 }
 
 /// fmi2SetReal (an input), fmi2DoStep and fmi2GetReal allocate nothing
-/// after initialization (docs/FMU.md §3).
+/// after initialization (docs/FMU.md §3): with an input changed at every
+/// step (the integrator lands on each communication point) and with none
+/// changed (it runs ahead and interpolates).
 #[test]
 fn set_step_and_get_allocate_nothing() {
     let s = Session::initialized();
@@ -412,9 +414,11 @@ fn set_step_and_get_allocate_nothing() {
     ];
     run(&s, 0, 10);
     let before = allocations();
-    for k in 10..500 {
+    for k in 10..1000 {
         let t = f64::from(k) * STEP;
-        assert_eq!(s.set_real(vr::DECK_ROLL, 1e-3 * t), fmi2Status::Ok);
+        if k < 500 {
+            assert_eq!(s.set_real(vr::DECK_ROLL, 1e-3 * t), fmi2Status::Ok);
+        }
         assert_eq!(s.step(t, STEP), fmi2Status::Ok);
         for vr in outputs {
             assert_eq!(s.get_real(vr).0, fmi2Status::Ok);
