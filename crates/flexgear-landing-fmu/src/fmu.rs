@@ -10,9 +10,12 @@
 //!   in any order (docs/FMU.md §3).
 //! - The gear is placed at `fmi2ExitInitializationMode`, from the deck
 //!   inputs in force then (docs/LANDING.md §5).
-//! - The outputs are computed once per state, after every change (a step,
-//!   a set), so that reading them is a field access; the plant needs its
-//!   scratch space (`&mut`) to evaluate them.
+//! - The outputs are computed when first read after a change (a step, a
+//!   set) and kept until the next change: a master that sets the inputs
+//!   and steps without reading pays for no evaluation, and reading many
+//!   outputs pays for one. The plant needs its scratch space (`&mut`) to
+//!   evaluate them from a getter (`&self`), hence the `RefCell`s: an
+//!   instance is used by one thread at a time (FMI 2.0 §2.1.5).
 
 use flexgear::landing::{
     LandingInputs, LandingMetrics, LandingOutputs, LandingParams, LandingSimulation,
@@ -21,6 +24,7 @@ use flexgear::landing::{
 use flexgear::model::params::ParamError;
 use fmi2_export::fmu_state::{Decoder, Encoder};
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
+use std::cell::{Ref, RefCell};
 
 use crate::variables::MODEL_INFO;
 
@@ -42,9 +46,10 @@ pub struct FlexGearLandingFmu {
     /// A rule relating two parameters that the set ones break, checked
     /// again at `fmi2ExitInitializationMode`.
     inconsistent: Option<ParamError>,
-    sim: LandingSimulation,
-    /// The outputs of the current state, or why there are none.
-    observed: Result<Observed, String>,
+    sim: RefCell<LandingSimulation>,
+    /// The outputs of the current state, or why there are none; `None`
+    /// until read after a change.
+    observed: RefCell<Option<Result<Observed, String>>>,
 }
 
 fn error(e: impl std::fmt::Display) -> ModelError {
@@ -76,16 +81,19 @@ impl FlexGearLandingFmu {
         Ok(sim)
     }
 
-    /// Recomputes what the output rows read.
-    fn observe(&mut self) {
-        self.observed = self
-            .sim
-            .outputs()
-            .map(|now| Observed {
-                now,
-                landing: *self.sim.metrics(),
-            })
-            .map_err(|e| format!("no outputs at t = {} s: {e}", self.sim.time()));
+    /// The state changed: the outputs are computed anew when read.
+    fn state_changed(&mut self) {
+        *self.observed.get_mut() = None;
+    }
+
+    /// The simulation, to change.
+    fn sim_mut(&mut self) -> &mut LandingSimulation {
+        self.sim.get_mut()
+    }
+
+    /// The simulation, to read.
+    fn sim(&self) -> Ref<'_, LandingSimulation> {
+        self.sim.borrow()
     }
 
     /// The parameter set the rows read.
@@ -105,60 +113,81 @@ impl FlexGearLandingFmu {
         params.validate_values().map_err(error)?;
         self.inconsistent = params.validate_relations().err();
         if self.inconsistent.is_none() {
-            if only_tunables_differ(self.sim.params(), &params) {
-                self.sim.set_controller(params.controller).map_err(error)?;
-                self.sim
+            if only_tunables_differ(self.sim_mut().params(), &params) {
+                self.sim_mut()
+                    .set_controller(params.controller)
+                    .map_err(error)?;
+                self.sim_mut()
                     .set_reference(params.reference.amplitude, params.reference.frequency)
                     .map_err(error)?;
-                self.sim.set_solver(params.solver).map_err(error)?;
+                self.sim_mut().set_solver(params.solver).map_err(error)?;
             } else {
-                self.sim = Self::start(params, self.sim.time(), *self.sim.inputs())?;
+                *self.sim_mut() =
+                    Self::start(params, self.sim_mut().time(), *self.sim_mut().inputs())?;
             }
-            self.observe();
+            self.state_changed();
         }
         self.params = params;
         Ok(())
     }
 
-    /// What the output rows read.
-    pub fn outputs(&self) -> Result<&Observed, ModelError> {
-        self.observed.as_ref().map_err(ModelError::new)
+    /// What the output rows read (computed on the first read after a
+    /// change).
+    pub fn outputs(&self) -> Result<Ref<'_, Observed>, ModelError> {
+        if self.observed.borrow().is_none() {
+            let mut sim = self.sim.borrow_mut();
+            let observed = sim
+                .outputs()
+                .map(|now| Observed {
+                    now,
+                    landing: *sim.metrics(),
+                })
+                .map_err(|e| format!("no outputs at t = {} s: {e}", sim.time()));
+            *self.observed.borrow_mut() = Some(observed);
+        }
+        Ref::filter_map(self.observed.borrow(), |o| o.as_ref()?.as_ref().ok()).map_err(|o| {
+            let message = match &*o {
+                Some(Err(e)) => e.clone(),
+                _ => "no outputs".to_owned(),
+            };
+            ModelError::new(message)
+        })
     }
 
     /// The inputs the rows read and write.
-    pub fn inputs(&self) -> &LandingInputs {
-        self.sim.inputs()
+    pub fn inputs(&self) -> Ref<'_, LandingInputs> {
+        Ref::map(self.sim(), LandingSimulation::inputs)
     }
 
     /// The inputs, for a change.
     pub fn inputs_mut(&mut self) -> &mut LandingInputs {
-        self.sim.inputs_mut()
+        self.sim_mut().inputs_mut()
     }
 
     /// After an input changed: the outputs are computed anew.
     pub fn inputs_changed(&mut self) {
-        self.observe();
+        self.state_changed();
     }
 
     /// `gear.totalInertia`: the controller's `J` \[kg·m²\].
     pub fn gear_total_inertia(&self) -> Result<f64, ModelError> {
-        Ok(self.sim.plant().controller.gear_inertia)
+        Ok(self.sim().plant().controller.gear_inertia)
     }
 
     /// `gear.totalMass` \[kg\].
     pub fn gear_total_mass(&self) -> Result<f64, ModelError> {
-        Ok(self.sim.plant().total_mass)
+        Ok(self.sim().plant().total_mass)
     }
 
     /// `leg.mass` \[kg\]: one leg, all its links.
     pub fn leg_mass(&self) -> Result<f64, ModelError> {
-        let section = &self.sim.plant().section;
+        let section = self.sim().plant().section;
         Ok(section.mass_per_length * section.length)
     }
 
     /// `leg.naturalFrequency` \[Hz\]: the clamped beam's first frequency.
     pub fn leg_natural_frequency(&self) -> Result<f64, ModelError> {
-        Ok(self.sim.plant().chain.first_frequency / std::f64::consts::TAU)
+        Ok(self.sim().plant().chain.first_frequency / std::f64::consts::TAU)
     }
 
     /// `leg.maxTipSlope` (docs/DESIGN.md §2).
@@ -172,14 +201,12 @@ impl Fmi2Model for FlexGearLandingFmu {
         let params = LandingParams::default();
         let sim = LandingSimulation::new(params, MODEL_INFO.default_experiment.start_time)
             .expect("the defaults are valid (tested)");
-        let mut fmu = FlexGearLandingFmu {
+        FlexGearLandingFmu {
             params,
             inconsistent: None,
-            sim,
-            observed: Err(String::new()),
-        };
-        fmu.observe();
-        fmu
+            sim: RefCell::new(sim),
+            observed: RefCell::new(None),
+        }
     }
 
     fn setup_experiment(
@@ -196,11 +223,15 @@ impl Fmi2Model for FlexGearLandingFmu {
                 .map_err(|e| ModelError::tolerance_refused(tolerance, e))?;
         }
         if self.inconsistent.is_none() {
-            self.sim = Self::start(self.params, start_time, *self.sim.inputs())?;
-            self.observe();
+            *self.sim_mut() = Self::start(self.params, start_time, *self.sim_mut().inputs())?;
+            self.state_changed();
         } else {
             // Placed at fmi2ExitInitializationMode, once consistent.
-            self.sim = Self::start(*self.sim.params(), start_time, *self.sim.inputs())?;
+            *self.sim_mut() = Self::start(
+                *self.sim_mut().params(),
+                start_time,
+                *self.sim_mut().inputs(),
+            )?;
         }
         Ok(())
     }
@@ -208,29 +239,30 @@ impl Fmi2Model for FlexGearLandingFmu {
     fn exit_initialization_mode(&mut self) -> Result<(), ModelError> {
         self.params.validate().map_err(error)?;
         self.inconsistent = None;
-        self.sim = Self::start(self.params, self.sim.time(), *self.sim.inputs())?;
-        self.observe();
-        self.observed.as_ref().map(|_| ()).map_err(ModelError::new)
+        *self.sim_mut() =
+            Self::start(self.params, self.sim_mut().time(), *self.sim_mut().inputs())?;
+        self.state_changed();
+        self.outputs().map(|_| ())
     }
 
     fn do_step(&mut self, current_communication_point: f64, step: f64) -> Result<(), StepFailure> {
         let end = current_communication_point + step;
-        let advanced = self.sim.advance_interpolating(end);
-        self.observe();
+        let advanced = self.sim_mut().advance_interpolating(end);
+        self.state_changed();
         advanced.map_err(|e| {
-            StepFailure::integration_failed(current_communication_point, self.sim.time(), e)
+            StepFailure::integration_failed(current_communication_point, self.sim_mut().time(), e)
         })
     }
 
     fn time(&self) -> f64 {
-        self.sim.time()
+        self.sim().time()
     }
 
     /// The dynamic part of the FMU state is the simulation's snapshot,
     /// with the parameters it runs on (the last consistent set, which
     /// differs from the table's while a two-parameter rule is pending).
     fn serialize_state(&self, e: &mut Encoder<'_>) {
-        let bytes = postcard::to_allocvec(&self.sim.snapshot())
+        let bytes = postcard::to_allocvec(&self.sim().snapshot())
             .expect("postcard encodes plain numbers and vectors without failing");
         e.bytes(&bytes);
     }
@@ -248,8 +280,8 @@ impl Fmi2Model for FlexGearLandingFmu {
                 snapshot.state.len()
             )));
         }
-        self.sim = LandingSimulation::from_snapshot(snapshot).map_err(error)?;
-        self.observe();
+        *self.sim_mut() = LandingSimulation::from_snapshot(snapshot).map_err(error)?;
+        self.state_changed();
         Ok(())
     }
 }
