@@ -330,9 +330,8 @@ impl Rodas4 {
         let lengths_fit = [&step.y_start, &step.y, &step.dense[0], &step.dense[1]]
             .iter()
             .all(|v| v.len() == n);
-        if !lengths_fit
-            || !(step.t_start.is_finite() && step.t.is_finite() && step.t > step.t_start)
-        {
+        let times_fit = step.t_start.is_finite() && step.t.is_finite() && step.t > step.t_start;
+        if !(lengths_fit && times_fit) {
             return Err(MalformedStep);
         }
         let work = &mut self.work;
