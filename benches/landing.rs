@@ -69,8 +69,9 @@ fn report(label: &str, params: LandingParams, reference_tolerance: Option<f64>) 
     println!();
 }
 
-/// Steps and right-hand sides per phase, attributed at the communication
-/// points: free flight (no foot on the deck), contact with both contacts
+/// Steps and right-hand sides per phase, advanced as the FMU advances
+/// (interpolating: the integrator runs past the communication points while
+/// nothing changes), attributed at the communication points: free flight (no foot on the deck), contact with both contacts
 /// slower than the Stribeck velocity (sticking), contact with a foot
 /// sliding.
 fn phases(label: &str, params: LandingParams) {
@@ -82,7 +83,7 @@ fn phases(label: &str, params: LandingParams) {
     let mut t = 0.0;
     while t < LANDING - 0.5 * COMMUNICATION_STEP {
         t += COMMUNICATION_STEP;
-        sim.advance_to(t).expect("the landing integrates");
+        sim.advance_interpolating(t).expect("the landing integrates");
         let o = sim.outputs().expect("outputs");
         let phase = if !o.feet.iter().any(|f| f.in_contact) {
             0
