@@ -104,6 +104,17 @@
 //! the 48 right-hand sides of each difference Jacobian are nearly 90 % of
 //! the work, which an analytic [`StiffSystem::jacobian`] removes.
 //!
+//! The plant now supplies both derivatives (`src/landing/linearization.rs`:
+//! the Jacobian of the residual `Q − M a₀`, one O(N) pass a column, solved
+//! with `M`'s Cholesky factor) and declares its structure
+//! ([`StiffSystem::second_order_coordinates`], the quadratures), so each
+//! step factorizes an `(N·2 + 5)`-row matrix instead of `(4N + 10)`
+//! (`iteration.rs`). `cargo bench --bench landing`, same defaults but
+//! `solver.maxStep` 0.05 s and `atol` 1e-6: PRB 3R 719 steps in 9.8 ms
+//! (23.3 ms with the difference Jacobian and the full matrix at 1012
+//! steps), uniform N = 3 / 5 / 10 / 20 in 9.8 / 15.7 / 37 / 119 ms
+//! (24 / 46 / 179 / 1194 ms before).
+//!
 //! # Use
 //!
 //! ```
