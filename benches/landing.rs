@@ -83,7 +83,8 @@ fn phases(label: &str, params: LandingParams) {
     let mut t = 0.0;
     while t < LANDING - 0.5 * COMMUNICATION_STEP {
         t += COMMUNICATION_STEP;
-        sim.advance_interpolating(t).expect("the landing integrates");
+        sim.advance_interpolating(t)
+            .expect("the landing integrates");
         let o = sim.outputs().expect("outputs");
         let phase = if !o.feet.iter().any(|f| f.in_contact) {
             0
