@@ -27,19 +27,14 @@
 //! same start (14 evaluations of `g`), estimates the error of the half steps
 //! as `(z_half - z_full) / 15` and accepts `z_half` plus that estimate.
 
+use super::control::{FAILED_SHRINK, MIN_SHRINK, SAFETY};
 use super::phi::{phi_blocks, Block};
 use super::{ModalOscillator, ModalSystem, SolverError, Stats, Tolerances};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-/// Safety factor of the step-size controller (HNW I, §II.4, Eq. 4.13).
-const SAFETY: f64 = 0.9;
 /// Largest growth of the step after an accepted step.
 const MAX_GROWTH: f64 = 5.0;
-/// Largest shrink of the step after a rejected one.
-const MIN_SHRINK: f64 = 0.2;
-/// Shrink after a step whose error estimate was not finite.
-const NON_FINITE_SHRINK: f64 = 0.25;
 /// Order of the error estimate: the local error of a fourth-order step is `O(h⁵)`.
 const ERROR_ORDER: f64 = 5.0;
 /// `2^4 - 1`: the Richardson denominator of a fourth-order method.
@@ -351,7 +346,7 @@ impl<const N: usize> Integrator<N> {
                 let shrink = if norm.is_finite() {
                     (SAFETY * norm.powf(-1.0 / ERROR_ORDER)).max(MIN_SHRINK)
                 } else {
-                    NON_FINITE_SHRINK
+                    FAILED_SHRINK
                 };
                 h = size * shrink;
             }

@@ -48,6 +48,7 @@
 //! The landing model, whose stiffness switches with contact and friction,
 //! has its own integrator: RODAS4 in [`stiff`].
 
+mod control;
 mod etd;
 pub mod phi;
 pub mod stiff;

@@ -5,26 +5,20 @@
 use super::iteration::IterationMatrix;
 use super::tableau::{A, ALPHA, C, DENSE, GAMMA, GAMMA_SUM, M, STAGES};
 use super::{AcceptedStep, StiffSystem};
+use crate::solver::control::{FAILED_SHRINK, MIN_SHRINK, SAFETY};
 use crate::solver::{SolverError, Tolerances};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-/// Safety factor of the step-size controller (HNW I, §II.4, Eq. 4.13).
-const SAFETY: f64 = 0.9;
 /// Largest growth of the step after an accepted one (the default of
 /// Hairer's `rodas.f`).
 const MAX_GROWTH: f64 = 6.0;
 /// Smallest factor after an accepted step (the default of `rodas.f`).
 const MIN_ACCEPTED_FACTOR: f64 = 0.2;
-/// Smallest shrink after a first rejection at a point.
-const MIN_SHRINK: f64 = 0.2;
 /// Smallest shrink after repeated rejections at the same point, when the
 /// observed order of the error can call for more (see
 /// [`Rodas4::advance_to`]).
 const MIN_REPEATED_SHRINK: f64 = 0.05;
-/// Shrink after a step whose result or error estimate was not finite, or
-/// whose iteration matrix was singular: nothing to estimate from.
-const FAILED_SHRINK: f64 = 0.25;
 /// Exponent of the error estimate in `h`: the embedded solution has order 3,
 /// so `‖u₆‖ = O(h⁴)`.
 const ERROR_EXPONENT: f64 = 4.0;
