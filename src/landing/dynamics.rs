@@ -52,9 +52,9 @@ struct MassMoments {
 
 /// `F̄` and `M̄` (about `C`) of a set of bodies.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Wrench {
-    force: Vector2<f64>,
-    moment: f64,
+pub struct Wrench {
+    pub force: Vector2<f64>,
+    pub moment: f64,
 }
 
 /// `M` was not positive definite (a pose far outside the model).
@@ -70,6 +70,9 @@ pub struct Dynamics {
     moments: [Vec<MassMoments>; 2],
     /// Per leg, the wrench on `B_ij` for each joint.
     wrenches: [Vec<Wrench>; 2],
+    /// Per leg, the wrench on all its bodies (segments and foot): its
+    /// share of the fuselage rows `Q_x`, `Q_y`, `Q_θ`.
+    pub leg_wrenches: [Wrench; 2],
     /// Applied force on each body at its centre of mass \[N\] (set by the caller).
     pub forces: Vec<Vector2<f64>>,
     /// Applied couple on each body \[N·m\] (set by the caller).
@@ -96,6 +99,7 @@ impl Dynamics {
                 vec![Wrench::default(); joints],
                 vec![Wrench::default(); joints],
             ],
+            leg_wrenches: [Wrench::default(); 2],
             forces: vec![Vector2::zeros(); bodies],
             torques: vec![0.0; bodies],
             mass_matrix: vec![0.0; n * n],
@@ -176,6 +180,7 @@ impl Dynamics {
             }
             *leg_total = set;
         }
+        self.leg_wrenches = legs;
         total = legs.into_iter().fold(total, sum);
         let q = &mut self.generalized;
         q[X] = total.force.x;

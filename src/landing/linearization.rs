@@ -23,6 +23,14 @@
 //!   own evaluation left (O(n²) each, row by row over the columns).
 //! - `ż` and `Ė` do not depend on `a`: their rows are forward differences
 //!   of the same passes.
+//! - A state of one leg (a joint angle, its rate, the foot's bristle)
+//!   moves only that leg's bodies: the other leg's rows of `r` and its
+//!   foot's `ż` do not change, and the rows both legs share (the
+//!   fuselage's `r_x`, `r_y`, `r_θ`, `Ė_diss`, `Ė_in`) are sums of one
+//!   share per leg (the wrench on the leg's bodies, its dampers' and
+//!   foot's powers). So one pass shifts the same state of both legs and
+//!   gives both columns, each from its own leg's rows and shares: `2N + 7`
+//!   passes instead of `4N + 8`.
 //!
 //! A plain forward-difference Jacobian evaluates the whole right-hand side
 //! (kinematics, `M`, its factorization, `Q`) once per column: O(n⁴) a
@@ -32,13 +40,44 @@
 //! `LandingPlant::increment`.
 
 use super::dynamics::Dynamics;
-use super::plant::{LandingError, LandingPlant};
+use super::kinematics::FUSELAGE_COORDINATES;
+use super::plant::{LandingError, LandingPlant, Layout};
 
 /// `√ε = 2⁻²⁶`: the relative increment of the forward differences.
 const ROOT_EPSILON: f64 = 1.0 / (1u64 << 26) as f64;
 
 /// `ż_R, ż_L, Ė_diss, Ė_in`: the states after `q` and `v`, in order.
 pub(super) const RATES: usize = 4;
+
+/// What one leg contributes to the rows that both legs share: the
+/// fuselage rows of `r` (the wrench on the leg's bodies), its foot's
+/// bristle rate, and its shares of `Ė_diss` and `Ė_in`. A coordinate of
+/// one leg changes nothing of the other leg's.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct LegShares {
+    /// `F̄_x`, `F̄_y`, `M̄` of the leg's bodies.
+    wrench: [f64; FUSELAGE_COORDINATES],
+    /// `ż`, `Ė_diss` share, `Ė_in` share.
+    bristle_rate: f64,
+    dissipation: f64,
+    input_power: f64,
+}
+
+impl LegShares {
+    /// Both legs' shares in the last pass of `plant`.
+    fn of(plant: &LandingPlant) -> [LegShares; 2] {
+        let e = plant.evaluation();
+        [0, 1].map(|leg| {
+            let w = plant.dynamics.leg_wrenches[leg];
+            LegShares {
+                wrench: [w.force.x, w.force.y, w.moment],
+                bristle_rate: e.feet[leg].bristle_rate,
+                dissipation: e.leg_dissipation[leg],
+                input_power: e.leg_input_power[leg],
+            }
+        })
+    }
+}
 
 /// The plant's point of linearization: where its last full evaluation
 /// was, with what the differences start from. Allocated once, in
@@ -54,8 +93,10 @@ pub(super) struct Linearization {
     acceleration: Vec<f64>,
     /// `ż_R, ż_L, Ė_diss, Ė_in` at the point.
     rates: [f64; RATES],
-    /// `r` at the point (`Q - M a₀`: zero but for rounding), once known.
+    /// `r` at the point (`Q - M a₀`: zero but for rounding), once known,
+    /// with each leg's shares of it.
     residual: Vec<f64>,
+    shares: [LegShares; 2],
     residual_known: bool,
     /// `y + δ_j e_j`.
     argument: Vec<f64>,
@@ -72,6 +113,7 @@ impl Linearization {
             acceleration: vec![0.0; coordinates],
             rates: [0.0; RATES],
             residual: vec![0.0; coordinates],
+            shares: [LegShares::default(); 2],
             residual_known: false,
             argument: vec![0.0; dimension],
             column: vec![0.0; coordinates],
@@ -118,6 +160,39 @@ impl Linearization {
     }
 }
 
+impl Linearization {
+    /// Column `j` (a state of leg `leg`, shifted by `delta` in the last
+    /// pass, with the other leg's like state) of `∂r/∂x` and of the rate
+    /// rows: the leg's own rows of `r` from the pass, the fuselage rows and
+    /// the shared rates from the leg's shares, the other leg's rows zero.
+    #[allow(clippy::too_many_arguments)]
+    fn write_leg_column(
+        &self,
+        jacobian: &mut [f64],
+        layout: Layout,
+        dynamics: &Dynamics,
+        shares: &[LegShares; 2],
+        leg: usize,
+        j: usize,
+        delta: f64,
+    ) {
+        let (n, d) = (layout.coordinates, layout.dimension());
+        let joints = (n - FUSELAGE_COORDINATES) / 2;
+        let (now, base) = (&shares[leg], &self.shares[leg]);
+        let slope = |a: f64, b: f64| (a - b) / delta;
+        for i in 0..FUSELAGE_COORDINATES {
+            jacobian[(n + i) * d + j] = slope(now.wrench[i], base.wrench[i]);
+        }
+        let own = FUSELAGE_COORDINATES + leg * joints..FUSELAGE_COORDINATES + (leg + 1) * joints;
+        for i in own {
+            jacobian[(n + i) * d + j] = slope(dynamics.generalized[i], self.residual[i]);
+        }
+        jacobian[layout.bristle(leg) * d + j] = slope(now.bristle_rate, base.bristle_rate);
+        jacobian[layout.dissipated() * d + j] = slope(now.dissipation, base.dissipation);
+        jacobian[layout.input() * d + j] = slope(now.input_power, base.input_power);
+    }
+}
+
 impl LandingPlant {
     /// Makes `(t, y)` the point of linearization: the full evaluation
     /// there (unless it was the last one) and `r` at it.
@@ -129,6 +204,7 @@ impl LandingPlant {
             let mut point = std::mem::take(&mut self.linearization);
             self.residual(t, y, &point.acceleration);
             point.residual.copy_from_slice(&self.dynamics.generalized);
+            point.shares = LegShares::of(self);
             point.residual_known = true;
             self.linearization = point;
         }
@@ -168,8 +244,10 @@ impl LandingPlant {
         }
         let mut point = std::mem::take(&mut self.linearization);
         point.argument.copy_from_slice(y);
-        // The energy integrals (the last two states) are quadratures.
-        for (j, &yj) in y[..layout.dissipated()].iter().enumerate() {
+        // The fuselage's coordinates and rates move everything: one pass a
+        // column.
+        for j in (0..FUSELAGE_COORDINATES).chain(n..n + FUSELAGE_COORDINATES) {
+            let yj = y[j];
             point.argument[j] = yj + self.increment(j, yj);
             let delta = point.argument[j] - yj;
             let rates = self.residual(t, &point.argument, &point.acceleration);
@@ -181,6 +259,28 @@ impl LandingPlant {
                 jacobian[(2 * n + r) * d + j] = *s;
             }
             point.argument[j] = yj;
+        }
+        // A leg's coordinates, rates and bristle state move only that leg
+        // (and the shared rows through its shares): the same state of both
+        // legs in one pass. The energy integrals (the last two states) are
+        // quadratures.
+        let joints = (n - FUSELAGE_COORDINATES) / 2;
+        let pairs = (0..joints)
+            .map(|j| FUSELAGE_COORDINATES + j)
+            .chain((0..joints).map(|j| n + FUSELAGE_COORDINATES + j))
+            .map(|right| [right, right + joints])
+            .chain(std::iter::once([layout.bristle(0), layout.bristle(1)]));
+        for columns in pairs {
+            let deltas = columns.map(|j| {
+                point.argument[j] = y[j] + self.increment(j, y[j]);
+                point.argument[j] - y[j]
+            });
+            self.residual(t, &point.argument, &point.acceleration);
+            let shares = LegShares::of(self);
+            for (leg, (&j, delta)) in columns.iter().zip(deltas).enumerate() {
+                point.write_leg_column(jacobian, layout, &self.dynamics, &shares, leg, j, delta);
+                point.argument[j] = y[j];
+            }
         }
         self.linearization = point;
         // ∂a/∂x = M⁻¹ ∂r/∂x: the acceleration rows are an n × d block.

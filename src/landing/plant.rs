@@ -125,6 +125,12 @@ pub struct Evaluation {
     pub dissipation: f64,
     /// `Ė_in` \[W\].
     pub input_power: f64,
+    /// Right, left: the leg's share of `Ė_diss` (its joints' dampers and
+    /// its foot) and of `Ė_in` (its belt moment and its foot's deck power)
+    /// \[W\]; the rest of `Ė_in` is the fuselage's (thrust, lateral force,
+    /// vehicle torque).
+    pub leg_dissipation: [f64; 2],
+    pub leg_input_power: [f64; 2],
 }
 
 /// The plant: constants, the inputs and engage time in force, and scratch.
@@ -351,23 +357,26 @@ impl LandingPlant {
             dynamics.torques[b] = -body.inertia * body.angular_acceleration;
         }
         dynamics.forces[0] += thrust_force + Vector2::new(lateral_force, 0.0);
-        dynamics.torques[0] = vehicle_torque - 2.0 * tip_moment;
+        dynamics.torques[0] += vehicle_torque - 2.0 * tip_moment;
         let n_joints = self.chain.joints();
         for (leg, foot) in feet.iter().enumerate() {
             dynamics.torques[self.kinematics.body(leg, n_joints - 1)] += tip_moment;
             dynamics.forces[self.kinematics.body(leg, n_joints)] += foot.force;
         }
         dynamics.assemble_generalized_forces(&self.kinematics);
-        let mut joint_dissipation = 0.0;
-        let mut belt_rate = 0.0;
+        let mut leg_dissipation = [0.0; 2];
+        let mut leg_input_power = [0.0; 2];
         for leg in 0..2 {
+            let mut belt_rate = 0.0;
             for j in 0..n_joints {
                 let k = self.kinematics.coordinate(leg, j);
                 let (c, rate) = (self.chain.damping[j], qd[k]);
                 dynamics.generalized[k] -= self.chain.stiffness[j] * q[k] + c * rate;
-                joint_dissipation += c * rate * rate;
+                leg_dissipation[leg] += c * rate * rate;
                 belt_rate += rate;
             }
+            leg_dissipation[leg] += feet[leg].dissipation;
+            leg_input_power[leg] = tip_moment * belt_rate + feet[leg].deck_power;
         }
         if accelerations.is_none() {
             self.linearization.forget();
@@ -380,12 +389,14 @@ impl LandingPlant {
             levelling,
             tip_moment,
             thrust,
-            dissipation: joint_dissipation + feet.iter().map(|f| f.dissipation).sum::<f64>(),
+            dissipation: leg_dissipation[0] + leg_dissipation[1],
             input_power: thrust_force.dot(&velocity)
                 + lateral_force * qd[X]
                 + vehicle_torque * qd[ROLL]
-                + tip_moment * belt_rate
-                + feet.iter().map(|f| f.deck_power).sum::<f64>(),
+                + leg_input_power[0]
+                + leg_input_power[1],
+            leg_dissipation,
+            leg_input_power,
         };
     }
 }
