@@ -110,9 +110,9 @@
 //! ([`StiffSystem::second_order_coordinates`], the quadratures), so each
 //! step factorizes an `(N·2 + 5)`-row matrix instead of `(4N + 10)`
 //! (`iteration.rs`). `cargo bench --bench landing`, same defaults but
-//! `solver.maxStep` 0.05 s and `atol` 1e-6: PRB 3R 719 steps in 9.8 ms
+//! `solver.maxStep` 0.05 s and `atol` 1e-6: PRB 3R 716 steps in 8.9 ms
 //! (23.3 ms with the difference Jacobian and the full matrix at 1012
-//! steps), uniform N = 3 / 5 / 10 / 20 in 9.8 / 15.7 / 37 / 119 ms
+//! steps), uniform N = 3 / 5 / 10 / 20 in 8.9 / 13.8 / 32 / 116 ms
 //! (24 / 46 / 179 / 1194 ms before).
 //!
 //! # Use
