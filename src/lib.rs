@@ -19,6 +19,7 @@
 //!   fuselage, PRB chains, deck contact and friction, levelling loop, on the
 //!   stiff integrator of [`solver::stiff`].
 
+mod dense;
 pub mod design;
 pub mod landing;
 pub mod model;

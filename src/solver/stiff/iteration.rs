@@ -22,6 +22,7 @@
 
 use super::lu::{Lu, Singular};
 use super::StiffSystem;
+use crate::dense::dot;
 
 /// The factorized iteration matrix and its system's structure.
 #[derive(Clone, Debug)]
@@ -117,9 +118,4 @@ impl IterationMatrix {
             b[i] = h_gamma * (b[i] + dot(row, &b[..n - m]));
         }
     }
-}
-
-/// `a·b` of two equally long slices.
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }

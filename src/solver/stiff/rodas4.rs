@@ -5,6 +5,7 @@
 use super::iteration::IterationMatrix;
 use super::tableau::{A, ALPHA, C, DENSE, GAMMA, GAMMA_SUM, M, STAGES};
 use super::{AcceptedStep, StiffSystem};
+use crate::dense::axpy;
 use crate::solver::control::{FAILED_SHRINK, MIN_SHRINK, SAFETY};
 use crate::solver::{SolverError, Tolerances};
 use serde::{Deserialize, Serialize};
@@ -190,15 +191,6 @@ impl From<f64> for Stop {
     fn from(end: f64) -> Self {
         Stop::At(end)
     }
-}
-
-/// How an advance ends (the kind of [`Stop`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Ending {
-    /// Exactly at the end time.
-    Land,
-    /// At the end of the first step that reaches or passes it.
-    Pass,
 }
 
 /// Outcome of one step attempt.
@@ -400,10 +392,8 @@ impl Rodas4 {
         y: &mut [f64],
         stop: impl Into<Stop>,
     ) -> Result<(), SolverError<S::Error>> {
-        let (end, ending) = match stop.into() {
-            Stop::At(end) => (end, Ending::Land),
-            Stop::Past(end) => (end, Ending::Pass),
-        };
+        let stop = stop.into();
+        let (Stop::At(end) | Stop::Past(end)) = stop;
         self.check_dimensions(system, y);
         if !end.is_finite() || end < *t {
             return Err(SolverError::InvalidEndTime { t: *t, end });
@@ -429,11 +419,11 @@ impl Rodas4 {
             }
             let remaining = end - *t;
             let longest = (LANDING_STRETCH * h).min(self.tolerances.max_step);
-            let (size, lands) = match ending {
-                Ending::Pass => (h, false),
-                Ending::Land if remaining <= longest => (remaining, true),
-                Ending::Land if remaining < 2.0 * h => (0.5 * remaining, false),
-                Ending::Land => (h, false),
+            let (size, lands) = match stop {
+                Stop::Past(_) => (h, false),
+                Stop::At(_) if remaining <= longest => (remaining, true),
+                Stop::At(_) if remaining < 2.0 * h => (0.5 * remaining, false),
+                Stop::At(_) => (h, false),
             };
             if !lands && size < MIN_STEP_ULPS * f64::EPSILON * t.abs().max(1.0) {
                 return Err(match rejected {
@@ -768,13 +758,6 @@ fn rhs<S: StiffSystem>(
     system
         .rhs(t, y, out)
         .map_err(|source| SolverError::System { t, source })
-}
-
-/// `y += alpha x`.
-fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
-    for (yi, xi) in y.iter_mut().zip(x) {
-        *yi += alpha * xi;
-    }
 }
 
 /// Absolute and relative tolerance per component: the settings times the
