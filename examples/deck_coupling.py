@@ -94,6 +94,12 @@ class _Slave:
             instanceName=instance_name,
         )
         self.slave.instantiate()
+        # Set once the instance has left initialization mode: only then is fmi2Terminate allowed.
+        self.initialized = False
+
+    def exit_initialization(self) -> None:
+        self.slave.exitInitializationMode()
+        self.initialized = True
 
     def vr(self, names: Sequence[str]) -> list[int]:
         try:
@@ -168,12 +174,14 @@ def gear_and_deck(
         finally:
             for fmu in (gear, deck):
                 # fmi2Terminate is allowed only once initialized; after a refused parameter
-                # the instance may still be in initialization mode or in error, where the
-                # standard allows only freeing it. The refusal itself is what propagates.
-                try:
-                    fmu.slave.terminate()
-                except FMICallException:
-                    pass
+                # the instance is still in initialization mode, where the standard allows only
+                # freeing it. A failed terminate (an instance in error) must not mask the
+                # failure that propagates.
+                if fmu.initialized:
+                    try:
+                        fmu.slave.terminate()
+                    except FMICallException:
+                        pass
                 fmu.slave.freeInstance()
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
@@ -209,10 +217,10 @@ def initialize(
         fmu.slave.setupExperiment(startTime=0.0, stopTime=stop_time)
         fmu.slave.enterInitializationMode()
     set_deck()
-    deck.slave.exitInitializationMode()
+    deck.exit_initialization()
     set_gear()
     pass_deck_motion()
-    gear.slave.exitInitializationMode()
+    gear.exit_initialization()
 
 
 def step_jacobi(gear: _Slave, deck: _Slave, time: np.ndarray, pass_deck_motion, record) -> None:
