@@ -7,18 +7,14 @@ mod landing_support;
 use flexgear::landing::kinematics::{FUSELAGE_COORDINATES, ROLL, X, Y};
 use flexgear::landing::params::InitialParams;
 use flexgear::landing::{LandingOutputs, LandingParams, LandingPlant};
-use flexgear::model::Ramp;
+use flexgear::model::Signal;
 use flexgear::solver::stiff::StiffSystem;
 use landing_support::{uniform, Random};
 use nalgebra::DMatrix;
 
 /// An input `value + slope (t - origin)`.
-fn ramp(value: f64, slope: f64, origin: f64) -> Ramp {
-    Ramp {
-        value,
-        slope,
-        origin,
-    }
+fn ramp(value: f64, slope: f64, origin: f64) -> Signal {
+    Signal::line(value, slope, origin)
 }
 
 /// Random poses per check.

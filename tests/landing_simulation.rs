@@ -6,7 +6,7 @@ mod landing_support;
 use flexgear::landing::params::{Engage, LandingReference};
 use flexgear::landing::{LandingOutputs, LandingParams, LandingSimulation, LandingSnapshot};
 use flexgear::model::controller::{control, Desired};
-use flexgear::model::Ramp;
+use flexgear::model::Signal;
 use landing_support::conservative;
 use std::f64::consts::TAU;
 
@@ -181,11 +181,7 @@ fn snapshot_continues_bit_for_bit() {
     let mut p = LandingParams::default();
     p.init.roll = 0.05;
     let mut sim = LandingSimulation::new(p, 0.0).unwrap();
-    sim.inputs_mut().deck_roll = Ramp {
-        value: 0.01,
-        slope: 0.02,
-        origin: 0.0,
-    };
+    sim.inputs_mut().deck_roll = Signal::line(0.01, 0.02, 0.0);
     sim.advance_to(0.1).unwrap();
     let json = serde_json::to_string(&sim.snapshot()).unwrap();
     let parsed: LandingSnapshot = serde_json::from_str(&json).unwrap();
@@ -269,9 +265,9 @@ fn slide_on_held_deck(roll: f64, mu: (f64, f64)) -> (f64, f64, bool) {
     p.init.clearance = 1e-3;
     p.init.sink_rate = 0.0;
     let mut sim = LandingSimulation::new(p, 0.0).unwrap();
-    sim.inputs_mut().deck_roll = Ramp {
+    sim.inputs_mut().deck_roll = Signal {
         value: roll,
-        ..Ramp::default()
+        ..Signal::default()
     };
     sim.reinitialize().unwrap();
     let midpoint =
@@ -339,21 +335,9 @@ fn rolling_deck(enabled: bool) -> (f64, f64) {
         let (s, c) = (omega * t).sin_cos();
         let i = sim.inputs_mut();
         let a = amplitude;
-        i.deck_roll = Ramp {
-            value: a * s,
-            slope: a * omega * c,
-            origin: t,
-        };
-        i.deck_roll_rate = Ramp {
-            value: a * omega * c,
-            slope: -a * omega.powi(2) * s,
-            origin: t,
-        };
-        i.deck_roll_acceleration = Ramp {
-            value: -a * omega.powi(2) * s,
-            slope: -a * omega.powi(3) * c,
-            origin: t,
-        };
+        i.deck_roll = Signal::line(a * s, a * omega * c, t);
+        i.deck_roll_rate = Signal::line(a * omega * c, -a * omega.powi(2) * s, t);
+        i.deck_roll_acceleration = Signal::line(-a * omega.powi(2) * s, -a * omega.powi(3) * c, t);
         sim.advance_to(t + step).unwrap();
         let o = sim.outputs().unwrap();
         if t >= 2.0 {
@@ -461,11 +445,7 @@ fn an_input_change_restarts_the_integrator_at_the_reported_time() {
     let mut sim = LandingSimulation::new(LandingParams::default(), 0.0).unwrap();
     interpolate_to(&mut sim, 0.3, |_| ());
     let (unchanged, mut exact) = (sim.clone(), sim.clone());
-    let thrust = Ramp {
-        value: 100.0,
-        slope: 0.0,
-        origin: 0.3,
-    };
+    let thrust = Signal::line(100.0, 0.0, 0.3);
     for s in [&mut sim, &mut exact] {
         s.inputs_mut().thrust = thrust;
     }

@@ -1,11 +1,11 @@
 //! The landing model's continuous inputs (LANDING.md §2, §4), each a
-//! [`Ramp`]: extrapolated to first order inside a communication step from
-//! the derivative an importer gives (FMI 2.0 `fmi2SetRealInputDerivatives`),
+//! [`Signal`]: extrapolated inside a communication step with the derivatives
+//! an importer gives, up to the third (FMI 2.0 `fmi2SetRealInputDerivatives`),
 //! held constant without one.
 
 use super::contact::Deck;
 use crate::model::controller::Desired;
-use crate::model::Ramp;
+use crate::model::Signal;
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
@@ -13,36 +13,36 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct LandingInputs {
     /// `deck.x` \[m\] (`DeckMotion`'s sway).
-    pub deck_x: Ramp,
+    pub deck_x: Signal,
     /// `deck.y` \[m\] (minus `DeckMotion`'s heave).
-    pub deck_y: Ramp,
+    pub deck_y: Signal,
     /// `deck.roll` \[rad\] (minus `DeckMotion`'s roll).
-    pub deck_roll: Ramp,
+    pub deck_roll: Signal,
     /// `deck.xRate` \[m/s\].
-    pub deck_x_rate: Ramp,
+    pub deck_x_rate: Signal,
     /// `deck.yRate` \[m/s\].
-    pub deck_y_rate: Ramp,
+    pub deck_y_rate: Signal,
     /// `deck.rollRate` \[rad/s\].
-    pub deck_roll_rate: Ramp,
+    pub deck_roll_rate: Signal,
     /// `deck.rollAcceleration` \[rad/s²\]: only the reference uses it.
-    pub deck_roll_acceleration: Ramp,
+    pub deck_roll_acceleration: Signal,
     /// `vehicle.thrust` \[N\]: added to `vehicle.thrustRatio · W`.
-    pub thrust: Ramp,
+    pub thrust: Signal,
     /// `vehicle.lateralForce` \[N\]: inertial x force at `C`.
-    pub lateral_force: Ramp,
+    pub lateral_force: Signal,
     /// `vehicle.torque` \[N·m\]: roll torque on the fuselage.
-    pub torque: Ramp,
+    pub torque: Signal,
     /// `reference.roll` \[rad\] (`reference.source = 3`).
-    pub reference_roll: Ramp,
+    pub reference_roll: Signal,
     /// `reference.rollRate` \[rad/s\].
-    pub reference_roll_rate: Ramp,
+    pub reference_roll_rate: Signal,
     /// `reference.rollAcceleration` \[rad/s²\].
-    pub reference_roll_acceleration: Ramp,
+    pub reference_roll_acceleration: Signal,
 }
 
 impl LandingInputs {
     /// Every input, in declaration order.
-    fn ramps(&self) -> [&Ramp; 13] {
+    fn signals(&self) -> [&Signal; 13] {
         [
             &self.deck_x,
             &self.deck_y,
@@ -61,11 +61,11 @@ impl LandingInputs {
     }
 
     /// Whether every input is the same function of time in both
-    /// ([`Ramp::same_signal`]).
+    /// ([`Signal::same_signal`]).
     pub fn same_signals(&self, other: &LandingInputs) -> bool {
-        self.ramps()
+        self.signals()
             .iter()
-            .zip(other.ramps())
+            .zip(other.signals())
             .all(|(a, b)| a.same_signal(b))
     }
 

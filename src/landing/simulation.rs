@@ -47,7 +47,7 @@ pub struct LandingSnapshot {
     pub time: f64,
     /// `y = [q, q̇, z_R, z_L, E_diss, E_in]`.
     pub state: Vec<f64>,
-    /// With their slopes and origins.
+    /// With their derivatives and origins.
     pub inputs: LandingInputs,
     pub integrator: StepMemory,
     /// `t_engage`.
@@ -236,7 +236,7 @@ impl LandingSimulation {
         &self.plant.inputs
     }
 
-    /// The inputs may change between advances (`Ramp::set`, `set_slope`).
+    /// The inputs may change between advances (`Signal::set`, `Signal::continue_with_derivative`).
     pub fn inputs_mut(&mut self) -> &mut LandingInputs {
         &mut self.plant.inputs
     }

@@ -8,6 +8,6 @@ pub mod outputs;
 pub mod params;
 pub mod plant;
 
-pub use inputs::{Inputs, Ramp};
+pub use inputs::{Inputs, Signal};
 pub use params::{ParamError, Params, ReferenceSource};
 pub use plant::{Coordinates, ModelError, Plant};

@@ -3,7 +3,7 @@
 //! [`crate::variables`].
 
 use flexgear::model::outputs::Outputs;
-use flexgear::model::{Coordinates, Inputs, Params, Ramp};
+use flexgear::model::{Coordinates, Inputs, Params, Signal};
 use flexgear::simulation::{Simulation, Snapshot, State};
 use flexgear::solver::{Integrator, Stats};
 use fmi2_export::fmu_state::{Decoder, Encoder};
@@ -182,10 +182,12 @@ impl Fmi2Model for FlexGearFmu {
         e.f64(state.time);
         e.f64s(state.q.as_slice());
         e.f64s(state.qd.as_slice());
-        for ramp in ramps(&inputs) {
-            e.f64(ramp.value);
-            e.f64(ramp.slope);
-            e.f64(ramp.origin);
+        for signal in signals(&inputs) {
+            e.f64(signal.value);
+            for derivative in signal.derivatives {
+                e.f64(derivative);
+            }
+            e.f64(signal.origin);
         }
         e.opt_f64(integrator.next_step());
         e.opt_f64(integrator.last_step());
@@ -210,12 +212,12 @@ impl Fmi2Model for FlexGearFmu {
         let q = coordinates(&d.f64s()?)?;
         let qd = coordinates(&d.f64s()?)?;
         let mut inputs = Inputs::default();
-        for ramp in ramps_mut(&mut inputs) {
-            *ramp = Ramp {
-                value: d.f64()?,
-                slope: d.f64()?,
-                origin: d.f64()?,
-            };
+        for signal in signals_mut(&mut inputs) {
+            signal.value = d.f64()?;
+            for derivative in &mut signal.derivatives {
+                *derivative = d.f64()?;
+            }
+            signal.origin = d.f64()?;
         }
         let step = d.opt_f64()?;
         let last_step = d.opt_f64()?;
@@ -239,7 +241,7 @@ impl Fmi2Model for FlexGearFmu {
 
 /// Every input signal, in the FMU-state order (exhaustive: a new input is a
 /// compile error here).
-fn ramps(inputs: &Inputs) -> [Ramp; 4] {
+fn signals(inputs: &Inputs) -> [Signal; 4] {
     let Inputs {
         deck_roll,
         deck_roll_rate,
@@ -254,7 +256,7 @@ fn ramps(inputs: &Inputs) -> [Ramp; 4] {
     ]
 }
 
-fn ramps_mut(inputs: &mut Inputs) -> [&mut Ramp; 4] {
+fn signals_mut(inputs: &mut Inputs) -> [&mut Signal; 4] {
     let Inputs {
         deck_roll,
         deck_roll_rate,

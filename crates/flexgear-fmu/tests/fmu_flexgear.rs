@@ -400,20 +400,32 @@ fn deck_inputs_are_extrapolated_with_their_derivatives() {
     assert!((reference - 0.052).abs() < 1e-15, "reference {reference}");
     let (_, rate) = s.get_real(vr::REFERENCE_ROLL_RATE);
     assert_eq!(rate, 0.2);
-    // Second order is refused.
-    let order2 = [2];
+    // At t = 0.01 the deck roll continues as a cubic from its value there,
+    // 0.052: u(t) = 0.052 + 0.1 τ + 2 τ²/2 + 60 τ³/6 with τ = t - 0.01.
+    let set_derivatives = |orders: &[i32], values: &[f64]| unsafe {
+        e::set_real_input_derivatives::<FlexGearFmu>(
+            s.c,
+            [vr::DECK_ROLL; 3].as_ptr(),
+            orders.len(),
+            orders.as_ptr(),
+            values.as_ptr(),
+        )
+    };
     assert_eq!(
-        unsafe {
-            e::set_real_input_derivatives::<FlexGearFmu>(
-                s.c,
-                vrs.as_ptr(),
-                1,
-                order2.as_ptr(),
-                derivatives.as_ptr(),
-            )
-        },
-        fmi2Status::Error
+        set_derivatives(&[1, 2, 3], &[0.1, 2.0, 60.0]),
+        fmi2Status::Ok
     );
+    assert_eq!(s.step(0.01, 0.01), fmi2Status::Ok);
+    let tau: f64 = 0.01;
+    let cubic = 0.052 + 0.1 * tau + tau * tau + 10.0 * tau.powi(3);
+    let (_, reference) = s.get_real(vr::REFERENCE_ROLL);
+    assert!(
+        (reference - cubic).abs() < 1e-15,
+        "reference {reference} against {cubic}"
+    );
+    // Beyond the third order is refused.
+    assert_eq!(set_derivatives(&[4], &[1.0]), fmi2Status::Error);
+    assert_eq!(set_derivatives(&[0], &[1.0]), fmi2Status::Error);
 }
 
 #[test]

@@ -974,6 +974,7 @@ pub(crate) mod tests {
         capabilities: CoSimulationCapabilities {
             can_handle_variable_communication_step_size: true,
             can_interpolate_inputs: false,
+            max_input_derivative_order: 0,
             max_output_derivative_order: 1,
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: false,

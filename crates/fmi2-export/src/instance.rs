@@ -18,10 +18,6 @@ use super::variable::{Causality, ValueReference, Variability};
 /// rounding of `t + h` (about 1e-16 relative) and far below any real step.
 pub const TIME_MATCH: f64 = 1e-12;
 
-/// The only input-derivative order accepted (`canInterpolateInputs`: linear
-/// extrapolation of inputs within a step).
-pub const INPUT_DERIVATIVE_ORDER: i32 = 1;
-
 /// The layer's part of the FMU state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {
@@ -255,8 +251,9 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(fmi2Status::Ok)
     }
 
-    /// `fmi2SetRealInputDerivatives`: continuous Real inputs, order 1, when
-    /// the model declares `canInterpolateInputs`.
+    /// `fmi2SetRealInputDerivatives`: continuous Real inputs, orders
+    /// `1..=max_input_derivative_order`, when the model declares
+    /// `canInterpolateInputs`.
     pub fn set_real_input_derivatives(
         &mut self,
         vrs: &[ValueReference],
@@ -276,9 +273,10 @@ impl<M: Fmi2Model> Instance<M> {
                     variable.name
                 ));
             }
-            if order != INPUT_DERIVATIVE_ORDER {
+            let max_order = M::info().capabilities.max_input_derivative_order;
+            if !(1..=max_order).contains(&u32::try_from(order).unwrap_or(0)) {
                 return Err(format!(
-                    "order {order} for '{}' not supported (only {INPUT_DERIVATIVE_ORDER})",
+                    "order {order} for '{}' outside 1..={max_order} (the highest input derivative this FMU uses)",
                     variable.name
                 ));
             }

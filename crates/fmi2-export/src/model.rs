@@ -88,18 +88,17 @@ pub trait Fmi2Model: Table + Clone + Send {
     /// Stores the `order`-th time derivative of the Real input `vr`, valid
     /// from the current communication point; the model extrapolates the
     /// input with it inside the next `do_step` and keeps it in its state.
-    /// The layer passes only orders it accepts (1) and only when
-    /// `canInterpolateInputs` is true; the value is finite.
+    /// The layer passes only orders `1..=max_input_derivative_order` and
+    /// only when `canInterpolateInputs` is true; the value is finite.
     fn set_real_input_derivative(
         &mut self,
         vr: ValueReference,
         order: i32,
         value: f64,
     ) -> Result<(), ModelError> {
-        let _ = order;
         match place::<Self>(vr)? {
-            Place::Input { set_slope, .. } => {
-                set_slope(self, value);
+            Place::Input { set_derivative, .. } => {
+                set_derivative(self, order as usize, value);
                 Ok(())
             }
             _ => Err(wrong_type(vr, "continuous input")),

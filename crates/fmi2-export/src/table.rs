@@ -38,7 +38,9 @@
 //! &I`, `inputs_mut(&mut self) -> &mut I` and `inputs_changed(&mut self)`
 //! (called after a change, e.g. to drop cached outputs), where each input
 //! field is a signal with `at(t) -> f64`, `set(value, t)` and
-//! `continue_with_slope(t, slope)` (a first-order ramp), and the time is
+//! `continue_with_derivative(t, order, value)` (the `order`-th derivative at
+//! the communication point `t`, `1 <= order <=
+//! max_input_derivative_order`), and the time is
 //! [`Fmi2Model::time`](crate::Fmi2Model::time).
 
 use crate::model::ModelError;
@@ -79,12 +81,12 @@ pub enum Place<M> {
         get: fn(&M) -> Result<bool, ModelError>,
         set: Option<Setter<M, bool>>,
     },
-    /// A continuous Real input, extrapolated with its first-order slope
-    /// (`fmi2SetRealInputDerivatives`).
+    /// A continuous Real input, extrapolated with the derivatives of
+    /// `fmi2SetRealInputDerivatives`.
     Input {
         get: fn(&M) -> f64,
         set: fn(&mut M, f64),
-        set_slope: fn(&mut M, f64),
+        set_derivative: fn(&mut M, usize, f64),
     },
 }
 
@@ -217,9 +219,9 @@ macro_rules! __table_place {
                 m.inputs_mut().$($path)+.set(v, t);
                 m.inputs_changed();
             },
-            set_slope: |m: &mut $model, v: f64| {
+            set_derivative: |m: &mut $model, order: usize, v: f64| {
                 let t = $crate::Fmi2Model::time(m);
-                m.inputs_mut().$($path)+.continue_with_slope(t, v);
+                m.inputs_mut().$($path)+.continue_with_derivative(t, order, v);
                 m.inputs_changed();
             },
         }

@@ -318,6 +318,11 @@ pub struct DefaultExperiment {
 pub struct CoSimulationCapabilities {
     pub can_handle_variable_communication_step_size: bool,
     pub can_interpolate_inputs: bool,
+    /// The highest order `fmi2SetRealInputDerivatives` accepts. FMI 2.0 has
+    /// no attribute for it (the standard lets the slave use what it can);
+    /// this layer refuses higher orders with a message instead of ignoring
+    /// them, and the FMUs' documentation pages state it.
+    pub max_input_derivative_order: u32,
     pub max_output_derivative_order: u32,
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
@@ -328,11 +333,13 @@ pub struct CoSimulationCapabilities {
 
 impl CoSimulationCapabilities {
     /// What every FMU of this layer offers: variable steps, FMU state get,
-    /// set and serialize, several instances per process, first-order input
-    /// interpolation; no output derivatives, no directional derivatives.
+    /// set and serialize, several instances per process, inputs extrapolated
+    /// with their derivatives up to the third (a cubic inside a step); no
+    /// output derivatives, no directional derivatives.
     pub const STANDARD: CoSimulationCapabilities = CoSimulationCapabilities {
         can_handle_variable_communication_step_size: true,
         can_interpolate_inputs: true,
+        max_input_derivative_order: 3,
         max_output_derivative_order: 0,
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,

@@ -74,6 +74,8 @@ static INFO: ModelInfo = ModelInfo {
         tolerance: None,
     },
     capabilities: CoSimulationCapabilities {
+        // The exact solution below integrates a first-order input.
+        max_input_derivative_order: 1,
         max_output_derivative_order: 1,
         ..CoSimulationCapabilities::STANDARD
     },
@@ -112,7 +114,10 @@ impl Signal {
         };
     }
 
-    fn continue_with_slope(&mut self, t: f64, slope: f64) {
+    /// The slope given at `t` (the layer passes only order 1: see
+    /// `max_input_derivative_order`).
+    fn continue_with_derivative(&mut self, t: f64, order: usize, slope: f64) {
+        debug_assert_eq!(order, 1);
         *self = Signal {
             value: self.at(t),
             slope,

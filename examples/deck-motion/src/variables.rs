@@ -139,6 +139,7 @@ pub static MODEL_INFO: ModelInfo = ModelInfo {
     },
     capabilities: CoSimulationCapabilities {
         can_interpolate_inputs: false,
+        max_input_derivative_order: 0,
         max_output_derivative_order: 1,
         ..CoSimulationCapabilities::STANDARD
     },

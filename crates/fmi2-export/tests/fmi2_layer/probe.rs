@@ -116,6 +116,7 @@ static INFO: ModelInfo = ModelInfo {
         tolerance: None,
     },
     capabilities: CoSimulationCapabilities {
+        max_input_derivative_order: 1,
         max_output_derivative_order: 1,
         ..CoSimulationCapabilities::STANDARD
     },

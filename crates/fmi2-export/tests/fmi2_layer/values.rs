@@ -275,7 +275,7 @@ fn input_derivatives_reach_the_model_and_are_checked() {
     let cases: [(Call, &str); 5] = [
         (
             |s| unsafe { e::set_real_input_derivatives::<Probe>(s.c, &IN_REAL, 1, &2, &0.5) },
-            "fmi2SetRealInputDerivatives: order 2 for 'in.real' not supported (only 1)",
+            "fmi2SetRealInputDerivatives: order 2 for 'in.real' outside 1..=1 (the highest input derivative this FMU uses)",
         ),
         (
             |s| unsafe { e::set_real_input_derivatives::<Probe>(s.c, &OUT_REAL, 1, &1, &0.5) },
