@@ -500,3 +500,38 @@ fn the_metrics_never_hold_a_sample_from_ahead_of_the_reported_time() {
     });
     assert!(touched);
 }
+
+/// The outputs after an interpolating advance come from the evaluation of
+/// the discrete update at the reported point: they equal, bit for bit,
+/// those of a fresh evaluation there (forced by touching the inputs), also
+/// at the report where the loop engages at touchdown (without a ramp, so the
+/// torque jumps there).
+#[test]
+fn outputs_read_from_the_reports_evaluation_equal_a_fresh_evaluation() {
+    let mut p = LandingParams::default();
+    p.init.roll = 0.05;
+    p.activation.ramp_time = 0.0;
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    let mut compared = 0;
+    interpolate_to(&mut sim, 0.3, |sim| {
+        let mut fresh = sim.clone();
+        let _ = fresh.inputs_mut();
+        let (mut shared, mut fresh) = (sim.clone(), fresh);
+        assert_eq!(
+            shared.outputs().unwrap(),
+            fresh.outputs().unwrap(),
+            "t = {}",
+            sim.time()
+        );
+        compared += 1;
+    });
+    assert!(sim.engaged_at().is_some(), "the loop engaged in the run");
+    assert_eq!(compared, 300);
+    // An input set after the advance is seen by the next read.
+    let before = sim.outputs().unwrap();
+    sim.inputs_mut().deck_roll = Signal::line(0.1, 0.0, sim.time());
+    assert_ne!(
+        sim.outputs().unwrap().roll_relative_to_deck,
+        before.roll_relative_to_deck
+    );
+}

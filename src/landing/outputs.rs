@@ -181,6 +181,11 @@ impl LandingPlant {
     /// Every output at `(t, y)`.
     pub fn outputs(&mut self, t: f64, y: &[f64]) -> Result<LandingOutputs, LandingError> {
         self.evaluate(t, y)?;
+        Ok(self.evaluated_outputs(t, y))
+    }
+
+    /// Every output at the point `(t, y)` of the last [`LandingPlant::evaluate`].
+    pub fn evaluated_outputs(&mut self, t: f64, y: &[f64]) -> LandingOutputs {
         let layout = self.layout;
         let e = *self.evaluation();
         let g = self.params.gravity;
@@ -249,7 +254,7 @@ impl LandingPlant {
                     + body.inertia * body.angular_acceleration;
             }
         }
-        Ok(LandingOutputs {
+        LandingOutputs {
             time: t,
             x: y[X],
             y: y[Y],
@@ -279,6 +284,6 @@ impl LandingPlant {
             momentum_x: momentum.x,
             momentum_y: momentum.y,
             angular_momentum,
-        })
+        }
     }
 }

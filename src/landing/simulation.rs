@@ -93,6 +93,12 @@ pub struct LandingSimulation {
     ahead: Option<f64>,
     /// The reported state while ahead (allocated once).
     reported: Vec<f64>,
+    /// The plant's last evaluation is of the reported point, with the
+    /// inputs, parameters and engage time in force: the discrete update
+    /// there evaluated it, and [`LandingSimulation::outputs`] reads it
+    /// instead of evaluating the same point again (an importer reading
+    /// outputs after every step pays for one evaluation, not two).
+    evaluated_at_report: bool,
 }
 
 /// The integrator's settings from `solver.*`.
@@ -129,6 +135,7 @@ impl LandingSimulation {
             integrator,
             conditions: None,
             ahead: None,
+            evaluated_at_report: false,
         };
         simulation.reinitialize()?;
         Ok(simulation)
@@ -150,6 +157,7 @@ impl LandingSimulation {
             Engage::AtTouchdown => None,
         };
         self.integrator.restore(StepMemory::default());
+        self.evaluated_at_report = false;
         self.plant.accept(t, &self.state)
     }
 
@@ -170,6 +178,7 @@ impl LandingSimulation {
             integrator,
             conditions: snapshot.conditions,
             ahead: None,
+            evaluated_at_report: false,
         };
         if let Some((ahead, step)) = snapshot.ahead {
             let fits = step.t == simulation.time
@@ -238,6 +247,7 @@ impl LandingSimulation {
 
     /// The inputs may change between advances (`Signal::set`, `Signal::continue_with_derivative`).
     pub fn inputs_mut(&mut self) -> &mut LandingInputs {
+        self.evaluated_at_report = false;
         &mut self.plant.inputs
     }
 
@@ -259,6 +269,7 @@ impl LandingSimulation {
     /// New controller gains (tunable between advances).
     pub fn set_controller(&mut self, gains: ControllerParams) -> Result<(), ParamError> {
         gains.validate()?;
+        self.evaluated_at_report = false;
         self.plant.params.controller = gains;
         self.plant.controller.gains = gains;
         Ok(())
@@ -275,6 +286,7 @@ impl LandingSimulation {
         let mut params = self.plant.params;
         params.reference = reference;
         params.validate()?;
+        self.evaluated_at_report = false;
         self.plant.params.reference = reference;
         self.plant.controller.reference = reference;
         Ok(())
@@ -295,6 +307,7 @@ impl LandingSimulation {
     pub fn advance_to(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
         self.check_end(end)?;
         self.restart_at_report();
+        self.evaluated_at_report = false;
         self.integrator
             .advance_to(&mut self.plant, &mut self.time, &mut self.state, end)
     }
@@ -306,6 +319,7 @@ impl LandingSimulation {
     /// state stays at the last accepted time, reported there.
     pub fn advance_interpolating(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
         self.check_end(end)?;
+        self.evaluated_at_report = false;
         let conditions = Conditions {
             inputs: self.plant.inputs,
             params: self.plant.params,
@@ -366,9 +380,14 @@ impl LandingSimulation {
     fn report(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
         self.ahead = Some(end);
         self.interpolate(end);
+        let engaged_at = self.plant.engaged_at;
         self.plant
             .accept(end, &self.reported)
-            .map_err(|source| SolverError::System { t: end, source })
+            .map_err(|source| SolverError::System { t: end, source })?;
+        // Engaging the loop there changes the control torque the
+        // evaluation computed.
+        self.evaluated_at_report = self.plant.engaged_at == engaged_at;
+        Ok(())
     }
 
     /// The discrete update at the integrator's point.
@@ -395,6 +414,10 @@ impl LandingSimulation {
             Some(ahead) => (ahead, &self.reported),
             None => (self.time, &self.state),
         };
-        self.plant.outputs(time, state)
+        if !self.evaluated_at_report {
+            self.plant.evaluate(time, state)?;
+            self.evaluated_at_report = true;
+        }
+        Ok(self.plant.evaluated_outputs(time, state))
     }
 }
