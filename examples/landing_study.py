@@ -9,7 +9,7 @@ sea state (4-6), the sea record (DeckMotion `seed`), the deck window (DeckMotion
 in a 30-minute record), the sink rate (0.2-1.0 m/s), the lateral velocity (±0.3 m/s) and the
 initial roll (±5°). Each landing is flown twice from the same sample, with the belt controller
 on (`controller.enabled = true`, the active gear) and off (the passive gear), 5 s each with
-fixed 1 ms communication steps through fmpy's low-level `FMU2Slave`.
+fixed communication steps (`--step`, 10 ms by default) through fmpy's low-level `FMU2Slave`.
 
 The master, per landing (docs/STUDY.md has the reasons):
 
@@ -18,15 +18,23 @@ The master, per landing (docs/STUDY.md has the reasons):
   time derivatives (`fmi2GetRealOutputDerivatives`). Between those points the master
   interpolates each deck signal with the cubic Hermite polynomial of its values and exact
   derivatives (measured against DeckMotion sampled every 1 ms: the deck pose within 1e-7 and
-  its time derivatives within 1e-5 of their ranges in sea states 4-6), and the
-  landing model receives at every 1 ms step the deck pose, rates and roll acceleration
-  (`fmi2SetReal`) with their time derivatives (`fmi2SetRealInputDerivatives`), with the signs
-  of docs/DECK.md §1 and docs/LANDING.md §2: deck.x = sway, deck.y = -heave,
-  deck.roll = -roll. `--deck-step 0.001` samples DeckMotion at every gear step instead.
+  its time derivatives within 1e-5 of their ranges in sea states 4-6). The landing model
+  receives that cubic itself: at every deck point the deck pose, rates and roll acceleration
+  (`fmi2SetReal`) and the cubic's derivatives of orders 1 to 3 (`fmi2SetRealInputDerivatives`),
+  with the signs of docs/DECK.md §1 and docs/LANDING.md §2: deck.x = sway, deck.y = -heave,
+  deck.roll = -roll. Its inputs are then continuous in value and rate, and between deck
+  points its integrator takes the steps its error control wants, running past communication
+  points (first-order ramps at every 1 ms step jumped at each point and cost 2.1 times the
+  CPU time, docs/STUDY.md).
+- The communication step only sets where `control.error` is read for `settled_roll_error`
+  (the FMU holds the `landing.*` metrics over every internal step). Measured on 40 landings:
+  10 ms against 1 ms changes no success or tip-over, `settled_roll_error` by at most 2.2 %
+  (sampling its maximum) and every held metric by at most 0.3 %, for 1.27 times the speed.
 - The active and passive runs share that deck record. The gear's landing metrics
   (`landing.*`, held over the run by the FMU) are read once, at the end.
 - The hot loop calls the FMU's C functions directly (ctypes, argument types set once, value
-  arrays prepared once per worker): three calls per 1 ms step and no Python arithmetic.
+  arrays prepared once per worker): one fmi2DoStep per step (and one fmi2GetReal from the
+  settling time on), two setting calls per deck point, and no Python arithmetic.
 
 Dask: tasks are chunks of landings (`--chunk`). The FMUs travel from the client to every
 worker as bytes inside a worker plugin (no shared file system), are unpacked and loaded once
@@ -83,8 +91,11 @@ DESIGN_VERSION = 1
 
 # ---- the runs -------------------------------------------------------------------------------
 STOP_TIME = 5.0  # s, each landing (issue 10)
-STEP = 1e-3  # s, the landing model's default experiment step (LANDING.md §7)
 DECK_STEP = 1e-2  # s, default communication step of DeckMotion (interpolated in between)
+STEP = DECK_STEP  # s, the gear's communication step (where control.error is sampled)
+# The deck reaches the gear as the cubic Hermite interpolant of each deck interval, handed over
+# exactly as its derivatives of orders 1 to 3 (FlexGearLanding takes up to the third).
+CUBIC_ORDERS = 3
 DEFAULT_LANDINGS = 1000
 DEFAULT_SEED = 1
 DEFAULT_CHUNK = 20
@@ -395,12 +406,15 @@ class Master:
         n_in = len(DECK_TO_GEAR)
         self.n_in = n_in
         self.deck_out = (ctypes.c_uint * n_in)(*self.deck.vr([d for d, _, _ in DECK_TO_GEAR]))
-        self.order = (ctypes.c_int * n_in)(*([1] * n_in))
+        # The deck signals reach the gear as cubics: orders 1, 2, 3 of every input in one call.
+        self.order = (ctypes.c_int * (CUBIC_ORDERS * n_in))(*[k for k in range(1, CUBIC_ORDERS + 1) for _ in range(n_in)])
         self.signs = np.array([s for _, _, s in DECK_TO_GEAR])
         self.gear = None
         if gear_dir is not None:
             self.gear = _Instance(gear_dir, f"gear{instance_tag}")
-            self.gear_in = (ctypes.c_uint * n_in)(*self.gear.vr([g for _, g, _ in DECK_TO_GEAR]))
+            inputs = self.gear.vr([g for _, g, _ in DECK_TO_GEAR])
+            self.gear_in = (ctypes.c_uint * n_in)(*inputs)
+            self.gear_in_cubic = (ctypes.c_uint * (CUBIC_ORDERS * n_in))(*(inputs * CUBIC_ORDERS))
             self.metric_vrs = self.gear.vr([m for m, _ in METRICS])
             self.tipped_vr = self.gear.vr([TIPPED_OVER])
             self.gear.vr(["controller.enabled", "init.sinkRate", "init.lateralVelocity", "init.roll"])
@@ -418,12 +432,18 @@ class Master:
         real_p = ctypes.POINTER(ctypes.c_double)
         self.deck_value_rows = [row.ctypes.data_as(real_p) for row in self.deck_values]
         self.deck_rate_rows = [row.ctypes.data_as(real_p) for row in self.deck_rates]
-        # The gear's inputs and their derivatives at every communication point, with the signs.
+        # The gear's inputs and their rates at every communication point, with the signs (the
+        # interpolated deck, for checks and plots).
         self.gear_values = np.zeros((steps + 1, n_in))
         self.gear_rates = np.zeros((steps + 1, n_in))
-        self.gear_value_rows = [row.ctypes.data_as(real_p) for row in self.gear_values]
-        self.gear_rate_rows = [row.ctypes.data_as(real_p) for row in self.gear_rates]
         self._hermite_weights()
+        # What the gear receives, at the deck points only: the values and orders 1-3 of each
+        # interval's cubic (the last deck point starts no interval: its row repeats the one before).
+        self.every = int(round(settings.deck_step / settings.step))
+        self.knot_values = np.zeros((deck_steps, n_in))
+        self.knot_derivatives = np.zeros((deck_steps, CUBIC_ORDERS * n_in))
+        self.knot_value_rows = [row.ctypes.data_as(real_p) for row in self.knot_values]
+        self.knot_derivative_rows = [row.ctypes.data_as(real_p) for row in self.knot_derivatives]
         # control.error after every step from the settling time on (settled_roll_error).
         self.settle_index = min(steps, int(round(SETTLE_TIME / settings.step)))
         self.errors = np.zeros(steps + 1)
@@ -474,6 +494,17 @@ class Master:
         w, r = self.h_value, self.h_rate
         self.gear_values[:] = (w[0][:, None] * y0 + w[1][:, None] * d0 + w[2][:, None] * y1 + w[3][:, None] * d1) * self.signs
         self.gear_rates[:] = (r[0][:, None] * y0 + r[1][:, None] * d0 + r[2][:, None] * y1 + r[3][:, None] * d1) * self.signs
+        # The same cubic of each interval as a Taylor polynomial about its start t_j:
+        # p(τ) = y₀ + d₀ τ + c₂ τ² + c₃ τ³ with c₂ = (3 Δ/H - 2 d₀ - d₁)/H, c₃ = (d₀ + d₁ - 2 Δ/H)/H²,
+        # Δ = y₁ - y₀; the gear gets p', p'' = 2 c₂, p''' = 6 c₃ (fmi2SetRealInputDerivatives).
+        big_h = self.settings.deck_step
+        y0, y1 = self.deck_values[:-1], self.deck_values[1:]
+        d0, d1 = self.deck_rates[:-1], self.deck_rates[1:]
+        secant = (y1 - y0) / big_h
+        c2 = (3 * secant - 2 * d0 - d1) / big_h
+        c3 = (d0 + d1 - 2 * secant) / big_h**2
+        self.knot_values[:] = y0 * self.signs
+        self.knot_derivatives[:] = np.concatenate([d0, 2 * c2, 6 * c3], axis=1) * np.tile(self.signs, CUBIC_ORDERS)
         self.timing["deck"] += time.thread_time() - started
 
     # -- the gear ---------------------------------------------------------------------------------
@@ -489,14 +520,17 @@ class Master:
         }
         values.update(extra or {})
         gear.set_start_values(values)
-        c = gear.component
-        gear.check("fmi2SetReal", gear.c_set_real(c, self.gear_in, self.n_in, self.gear_value_rows[0]), 0.0)
-        gear.check(
-            "fmi2SetRealInputDerivatives",
-            gear.c_set_derivatives(c, self.gear_in, self.n_in, self.order, self.gear_rate_rows[0]),
-            0.0,
-        )
+        self._set_deck(0, 0.0)
         gear.call("exitInitializationMode")
+
+    def _set_deck(self, j: int, t: float) -> None:
+        """The deck's cubic from deck point `j` (at time `t`) into the gear."""
+        gear = self.gear
+        c, n = gear.component, self.n_in
+        if gear.c_set_real(c, self.gear_in, n, self.knot_value_rows[j]) or gear.c_set_derivatives(
+            c, self.gear_in_cubic, CUBIC_ORDERS * n, self.order, self.knot_derivative_rows[j]
+        ):
+            gear.check("fmi2SetReal/fmi2SetRealInputDerivatives", FMI2_ERROR, t)
 
     def step_gear(self, first: int, last: int) -> None:
         """Communication steps first..last-1 (inputs at t_k, then fmi2DoStep to t_k+1); from
@@ -508,19 +542,18 @@ class Master:
             self._steps(max(first, settle), last, read=True)
 
     def _steps(self, first: int, last: int, read: bool) -> None:
-        gear = self.gear
-        c, n, vrs, order = gear.component, self.n_in, self.gear_in, self.order
-        set_real, set_rates, do_step, get_real = gear.c_set_real, gear.c_set_derivatives, gear.c_do_step, gear.c_get_real
-        values, rates, times, sizes = self.gear_value_rows, self.gear_rate_rows, self.times, self.step_sizes
-        error_vr, errors = self.error_vr, self.error_rows
-        clock = time.thread_time if self.profile else None
-        if clock is not None:
+        if self.profile:
             self._profiled_steps(first, last, read)
             return
+        gear = self.gear
+        c, do_step, get_real, set_deck = gear.component, gear.c_do_step, gear.c_get_real, self._set_deck
+        times, sizes, every = self.times, self.step_sizes, self.every
+        error_vr, errors = self.error_vr, self.error_rows
         for k in range(first, last):
-            # Step 0's inputs were set in initialization mode.
-            if k and (set_real(c, vrs, n, values[k]) | set_rates(c, vrs, n, order, rates[k])):
-                gear.check("fmi2SetReal/fmi2SetRealInputDerivatives", FMI2_ERROR, times[k])
+            # Step 0's inputs were set in initialization mode; the deck's next cubic starts at
+            # every deck point.
+            if k and not k % every:
+                set_deck(k // every, times[k])
             status = do_step(c, times[k], sizes[k], 1)
             if status:
                 gear.check("fmi2DoStep", status, times[k])
@@ -530,15 +563,14 @@ class Master:
     def _profiled_steps(self, first: int, last: int, read: bool) -> None:
         """The same loop with the CPU time inside the FMU's functions measured (--profile)."""
         gear = self.gear
-        c, n, vrs, order = gear.component, self.n_in, self.gear_in, self.order
-        set_real, set_rates, do_step, get_real = gear.c_set_real, gear.c_set_derivatives, gear.c_do_step, gear.c_get_real
-        values, rates, times, sizes = self.gear_value_rows, self.gear_rate_rows, self.times, self.step_sizes
+        c, do_step, get_real, set_deck = gear.component, gear.c_do_step, gear.c_get_real, self._set_deck
+        times, sizes, every = self.times, self.step_sizes, self.every
         error_vr, errors = self.error_vr, self.error_rows
         clock = time.thread_time
         for k in range(first, last):
             t0 = clock()
-            if k and (set_real(c, vrs, n, values[k]) | set_rates(c, vrs, n, order, rates[k])):
-                gear.check("fmi2SetReal/fmi2SetRealInputDerivatives", FMI2_ERROR, times[k])
+            if k and not k % every:
+                set_deck(k // every, times[k])
             t1 = clock()
             status = do_step(c, times[k], sizes[k], 1)
             t2 = clock()
@@ -1250,8 +1282,8 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output directory (default target/study)")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="address of a running Dask scheduler, e.g. tcp://HOST:8786, instead of a local cluster")
     parser.add_argument("--max-slide", type=_positive_float, default=DEFAULT_MAX_SLIDE, help="largest slide of a safe landing [m] (default %(default)s)")
-    parser.add_argument("--step", type=_positive_float, default=STEP, help="the landing model's communication step [s] (default %(default)s, its default experiment step)")
-    parser.add_argument("--deck-step", type=_positive_float, default=DECK_STEP, help="DeckMotion's communication step [s], interpolated onto the gear's 1 ms steps (default %(default)s)")
+    parser.add_argument("--step", type=_positive_float, default=STEP, help="the landing model's communication step [s], where control.error is sampled; the deck step must be a whole number of them (default %(default)s)")
+    parser.add_argument("--deck-step", type=_positive_float, default=DECK_STEP, help="DeckMotion's communication step [s]; the gear receives each interval's cubic interpolant (default %(default)s)")
     parser.add_argument("--fmu-dir", type=Path, default=None, help="directory of FlexGearLanding.fmu and DeckMotion.fmu (default target/fmu)")
     parser.add_argument("--profile", action="store_true", help="also time every fmi2DoStep of the gear (FMU against Python time)")
     parser.add_argument("--bench", action="store_true", help="benchmark: run the study on 1 worker and on --workers in temporary directories and print landings/s, the speed-up and the time split")

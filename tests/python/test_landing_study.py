@@ -43,6 +43,11 @@ INTERPOLATION_VALUE_TOLERANCE = 1e-6
 INTERPOLATION_RATE_TOLERANCE = 1e-4
 # At the deck's own points the interpolant is the FMU's value: only rounding differs.
 NODE_TOLERANCE = 1e-12
+# The Taylor form of a Hermite cubic against its basis form: the same polynomial, rounding of
+# the coefficients (divided by H and H^2 with H = 10 ms) relative to each signal's range.
+CUBIC_ROUNDING = 1e-9
+# Gear points of the deck-interpolation checks (10 per deck step).
+FINE_STEP = 1e-3
 # The design's columns are Sobol points: each sea state of three must get close to a third of
 # 64 samples (a scrambled Sobol sequence puts exactly 1/3 +- one point per 2^m in each level
 # cut from one coordinate; 4 points of slack).
@@ -91,8 +96,9 @@ def deck_dir():
 
 @pytest.fixture(scope="module")
 def deck_only(deck_dir):
-    """The deck half of the master at the study's settings (10 ms deck steps)."""
-    master = ls.Master(None, deck_dir, ls.Settings())
+    """The deck half of the master at the study's deck step (10 ms), with gear points every
+    FINE_STEP so that the interpolation between deck points is seen."""
+    master = ls.Master(None, deck_dir, ls.Settings(step=FINE_STEP))
     yield master
     master.close()
 
@@ -146,9 +152,27 @@ def test_deck_inputs_carry_the_frame_signs(deck_only):
                                at_nodes[:, gear_names.index("deck.rollRate")], rtol=0, atol=NODE_TOLERANCE)
 
 
+def test_the_gear_receives_the_interpolating_cubic_itself(deck_only):
+    """The Taylor cubics handed to the gear at the deck points (values and derivatives of orders
+    1-3) are the Hermite interpolants: evaluated at every fine point, they give the master's
+    interpolated deck, value and rate."""
+    deck_only.record_deck(5, 3, 600.0)
+    n, every = deck_only.n_in, deck_only.every
+    tau = np.asarray(deck_only.times[:-1]) - np.repeat(deck_only.deck_times[:-1], every)
+    knot = np.arange(len(tau)) // every
+    d1, d2, d3 = (deck_only.knot_derivatives[knot, k * n:(k + 1) * n] for k in range(ls.CUBIC_ORDERS))
+    tau = tau[:, None]
+    value = deck_only.knot_values[knot] + tau * (d1 + tau * (d2 / 2 + tau * d3 / 6))
+    rate = d1 + tau * (d2 + tau * d3 / 2)
+    span = np.abs(deck_only.gear_values).max(axis=0)
+    rate_span = np.abs(deck_only.gear_rates).max(axis=0)
+    assert (np.abs(value - deck_only.gear_values[:-1]).max(axis=0) <= CUBIC_ROUNDING * span).all()
+    assert (np.abs(rate - deck_only.gear_rates[:-1]).max(axis=0) <= CUBIC_ROUNDING * rate_span).all()
+
+
 @pytest.mark.parametrize("sea_state", [4, 6])
 def test_interpolated_deck_matches_deckmotion_every_step(deck_dir, deck_only, sea_state):
-    direct = ls.Master(None, deck_dir, ls.Settings(deck_step=ls.STEP))
+    direct = ls.Master(None, deck_dir, ls.Settings(step=FINE_STEP, deck_step=FINE_STEP))
     try:
         for master in (direct, deck_only):
             master.record_deck(sea_state, 5, 1234.5)
@@ -164,11 +188,12 @@ def test_deck_window_depends_on_the_sample_only(deck_dir, deck_only):
     """The record of a sample is the same from a reused instance and from a new one."""
     deck_only.record_deck(5, 9, 42.0)
     deck_only.record_deck(4, 1, 900.0)
-    reused = deck_only.gear_values.copy()
-    fresh = ls.Master(None, deck_dir, ls.Settings())
+    reused = deck_only.knot_values.copy(), deck_only.knot_derivatives.copy()
+    fresh = ls.Master(None, deck_dir, deck_only.settings)
     try:
         fresh.record_deck(4, 1, 900.0)
-        np.testing.assert_array_equal(fresh.gear_values, reused)
+        np.testing.assert_array_equal(fresh.knot_values, reused[0])
+        np.testing.assert_array_equal(fresh.knot_derivatives, reused[1])
     finally:
         fresh.close()
 
