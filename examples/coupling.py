@@ -1,14 +1,23 @@
-"""What the example co-simulation masters share, without fmpy: where `build-fmu` writes the
-FMUs, and how DeckMotion's outputs drive FlexGearLanding's inputs.
+"""What the example co-simulation masters share, without importing fmpy at module level: where
+`build-fmu` writes the FMUs, how DeckMotion's outputs drive FlexGearLanding's inputs, the
+communication grid, the FMU logger and its error, the CSV writer, the transient/steady-state
+split of a series, and the matplotlib styling of the plots.
 
 Imported by `deck_coupling.py`, `deck_landing.py` and `landing_study.py` (whose Dask workers
-get this module's code by value, so they need no copy of it).
+get this module's code by value, so they need no copy of it; that is why fmpy, matplotlib and
+ctypes structures are imported inside the functions that need them).
 """
 
 from __future__ import annotations
 
+import csv
+import dataclasses
+import math
 import os
+from collections.abc import Sequence
 from pathlib import Path
+
+import numpy as np
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 
@@ -29,3 +38,242 @@ def default_fmu_dir() -> Path:
     """Where `cargo run --release -p build-fmu` writes the FMUs: `<cargo target dir>/fmu`."""
     target = os.environ.get("CARGO_TARGET_DIR")
     return (Path(target) if target else REPO_ROOT / "target") / "fmu"
+
+
+def default_output_dir() -> Path:
+    """Where the examples write their CSV and plots unless told otherwise: `<cargo target
+    dir>/examples` (inside the ignored target directory, so a run never dirties the work tree)."""
+    return default_fmu_dir().parent / "examples"
+
+
+# ---- the communication grid --------------------------------------------------------------------
+
+# A remainder of the stop time shorter than this fraction of a step is folded into the previous
+# step instead of becoming a step of its own: it is rounding of stop/step (e.g. 10 / 0.01 =
+# 1000.0000000000001), not a step the user asked for. The stretched last step is longer than
+# `step` by at most this fraction, far inside what an FMU's `close_to` check of the stop time
+# and its own error control accept.
+REMAINDER_ROUNDING = 1e-9
+
+
+def communication_points(stop_time: float, step_size: float, start_time: float = 0.0) -> np.ndarray:
+    """The communication points t_k = start + k·h for every k with t_k before `stop_time`, then
+    `stop_time` itself: each point computed from k (no accumulated rounding) and the last step
+    shortened to land exactly on the stop time (0.3 to 1: 0, 0.3, 0.6, 0.9, 1; a step of 100 to
+    1: 0, 1). Raises ValueError for a step that is not finite and > 0 or a stop time that is
+    not finite and after the start."""
+    if not (math.isfinite(step_size) and step_size > 0):
+        raise ValueError(f"step_size and stop_time must be > 0 and finite (got step_size = {step_size})")
+    if not (math.isfinite(stop_time) and stop_time > start_time):
+        raise ValueError(
+            f"step_size and stop_time must be > 0 and finite, stop_time after the start time {start_time:g} s"
+            f" (got stop_time = {stop_time})"
+        )
+    steps = max(1, math.ceil((stop_time - start_time) / step_size - REMAINDER_ROUNDING))
+    points = start_time + step_size * np.arange(steps + 1, dtype=float)
+    points[-1] = stop_time
+    return points
+
+
+# ---- the FMU's logger and the error a failed call raises ---------------------------------------
+
+STATUS_NAMES = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
+FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL = 2, 3, 4
+
+
+class FmuCallFailed(Exception):
+    """An FMI function of one FMU returned fmi2Discard or worse; the message carries what the FMU
+    logged during that call (its reason), so it is the one line a user needs."""
+
+    def __init__(self, model: str, function: str, status: int, time: float | None, messages: Sequence[str]) -> None:
+        self.model, self.function, self.status, self.time = model, function, status, time
+        self.messages = list(messages)
+        status_name = STATUS_NAMES[status] if 0 <= status < len(STATUS_NAMES) else str(status)
+        where = f" at t = {time:.6g} s" if time is not None else ""
+        text = f"{model}: {function}{where} returned fmi2{status_name}"
+        text += ": " + " | ".join(self.messages) if self.messages else " (the FMU logged no reason)"
+        super().__init__(text)
+
+
+class FmuLog:
+    """The fmi2CallbackFunctions of one instance whose logger keeps the FMU's messages.
+
+    fmpy's native proxy (`addLoggerProxy`) formats the printf-style message in C before the
+    Python callback runs. `since(mark)` gives the messages logged after `len(log)` was `mark`."""
+
+    def __init__(self) -> None:
+        from ctypes import byref
+
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (
+            fmi2CallbackAllocateMemoryTYPE,
+            fmi2CallbackFreeMemoryTYPE,
+            fmi2CallbackFunctions,
+            fmi2CallbackLoggerTYPE,
+        )
+        from fmpy.logging import addLoggerProxy
+
+        self.messages: list[tuple[int, str]] = []
+        self.callbacks = fmi2CallbackFunctions()
+        # The thunks live as long as this object: the FMU keeps the struct's pointer.
+        self._logger = fmi2CallbackLoggerTYPE(self._log)
+        self.callbacks.logger = self._logger
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(self.callbacks))
+
+    def _log(self, _env, _instance, status, _category, message) -> None:
+        self.messages.append((status, (message or b"").decode("utf-8", "replace")))
+
+    def __len__(self) -> int:
+        return len(self.messages)
+
+    def since(self, mark: int) -> list[str]:
+        return [text for _, text in self.messages[mark:]]
+
+
+# ---- CSV ---------------------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class Column:
+    """One recorded variable: its name in its FMU, the FMU's modelName, its FMI type, its unit
+    as the modelDescription declares it ("" for none) and its display unit (name, factor, offset:
+    display = factor · value + offset; the unit itself with factor 1 when none is declared)."""
+
+    name: str
+    model: str
+    type: str
+    unit: str
+    display_unit: str
+    display_factor: float = 1.0
+    display_offset: float = 0.0
+
+    def display(self, values: np.ndarray) -> np.ndarray:
+        return self.display_factor * np.asarray(values) + self.display_offset
+
+    def label(self) -> str:
+        """`name [display unit]`, for plot axes and legends."""
+        return f"{self.name} [{self.display_unit or '1'}]"
+
+
+TIME_COLUMN = Column(name="time", model="", type="Real", unit="s", display_unit="s")
+
+
+def write_csv(path: str | os.PathLike, time: np.ndarray, columns: Sequence[Column], series: dict[str, np.ndarray]) -> Path:
+    """Write the run as CSV: a header row of variable names (`time`, then each FMU's names as
+    they are in its modelDescription), a second row of their units (SI, from the
+    modelDescription; empty for Integers, Booleans and dimensionless variables without a unit),
+    then one row per communication point. Reals are written with all 17 significant digits,
+    Integers and Booleans as integers."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    columns = [TIME_COLUMN, *columns]
+    data = [time, *(series[c.name] for c in columns[1:])]
+    as_int = [c.type != "Real" for c in columns]
+    with path.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow([c.name for c in columns])
+        writer.writerow([c.unit for c in columns])
+        for k in range(len(time)):
+            writer.writerow([int(d[k]) if i else repr(float(d[k])) for d, i in zip(data, as_int)])
+    return path
+
+
+# ---- transient and steady state ----------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class Peak:
+    """The largest magnitude of one series over the whole run and after `settled_from` (None
+    when the run ends before it), in display units."""
+
+    label: str
+    unit: str
+    whole_run: float
+    settled: float | None
+    settled_from: float
+
+
+def peak(label: str, unit: str, time: np.ndarray, values: np.ndarray, settled_from: float) -> Peak:
+    """`Peak` of |values| (already in display units) over the run and over t >= settled_from."""
+    magnitude = np.abs(np.asarray(values, dtype=float))
+    late = magnitude[time >= settled_from]
+    settled = float(np.nanmax(late)) if late.size and not np.all(np.isnan(late)) else None
+    return Peak(label, unit, float(np.nanmax(magnitude)), settled, settled_from)
+
+
+def print_peaks(peaks: Sequence[Peak], out) -> None:
+    """A table of the peaks: the whole run (start-up transient included) and the settled part."""
+    settled_from = peaks[0].settled_from
+    width = max(len(p.label) + len(p.unit) + 3 for p in peaks)
+    head = f"after settling (t >= {settled_from:.4g} s)"
+    print(f"{'largest magnitude':<{width}}  {'whole run':>12}  {head}", file=out)
+    for p in peaks:
+        settled = f"{p.settled:.4g}" if p.settled is not None else "n/a: the run ends before settling"
+        print(f"{p.label + ' [' + p.unit + ']':<{width}}  {p.whole_run:>12.4g}  {settled}", file=out)
+
+
+# ---- plots -------------------------------------------------------------------------------------
+
+# Legend text size and the figure's width per panel; the legends sit right of the panels.
+LEGEND_FONT_SIZE = 8
+FIGURE_WIDTH = 11.0  # inches
+
+
+def pyplot():
+    """matplotlib.pyplot on the non-interactive Agg backend (no display needed)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def stacked_axes(rows: int, title: str, panel_height: float = 2.3):
+    """A figure of `rows` panels sharing the time axis, with `title` on top."""
+    plt = pyplot()
+    fig, axes = plt.subplots(rows, 1, figsize=(FIGURE_WIDTH, 1.0 + panel_height * rows), sharex=True, layout="constrained")
+    fig.suptitle(title, fontsize=11)
+    return fig, list(np.atleast_1d(axes))
+
+
+def finish_axes(axes, time: np.ndarray) -> None:
+    """Readable ticks (at most ~8 round values per axis), a grid, the legend outside on the right,
+    the time axis labelled on the last panel with ticks on every panel."""
+    from matplotlib.ticker import AutoMinorLocator, MaxNLocator
+
+    for ax in axes:
+        if ax.get_yscale() == "linear":
+            ax.yaxis.set_major_locator(MaxNLocator(nbins=6, steps=[1, 2, 2.5, 5, 10]))
+            ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=True)
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=10, steps=[1, 2, 2.5, 5, 10]))
+        ax.xaxis.set_minor_locator(AutoMinorLocator())
+        ax.tick_params(labelbottom=True)
+        ax.grid(True, which="major", lw=0.5, alpha=0.7)
+        ax.grid(True, which="minor", axis="x", lw=0.3, alpha=0.4)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=LEGEND_FONT_SIZE, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    axes[-1].set_xlim(float(time[0]), float(time[-1]))
+    axes[-1].set_xlabel("time [s]")
+
+
+def save_figure(fig, path: str | os.PathLike) -> Path:
+    """Save as SVG, PDF or PNG by the file's suffix (PNG for any other suffix), then close."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    suffix = path.suffix.lower().lstrip(".")
+    fmt = suffix if suffix in ("svg", "pdf", "png") else "png"
+    fig.savefig(path, format=fmt, dpi=110)
+    pyplot().close(fig)
+    return path
+
+
+def shade_transient(axes, settled_from: float, time: np.ndarray) -> None:
+    """Grey the start-up transient (t < settled_from) on every panel, labelled once."""
+    if settled_from <= time[0]:
+        return
+    end = min(settled_from, float(time[-1]))
+    for i, ax in enumerate(axes):
+        ax.axvspan(float(time[0]), end, color="0.85", alpha=0.5, lw=0, label=f"settling (t < {settled_from:.4g} s)" if i == 0 else None)

@@ -2,7 +2,8 @@
 """A UAV landing on a ship's deck: a fixed-step co-simulation master for FlexGearLanding.fmu and DeckMotion.fmu.
 
     python examples/deck_landing.py [--time-offset 100] [--stop 5] [--step 0.001] [--sea-state 6]
-        [--passive] [--no-derivatives] [--plot landing.png] [--picture still.png] [--animate landing.gif]
+        [--set NAME=VALUE ...] [--settle 1] [--passive] [--no-derivatives] [--csv FILE]
+        [--plot FILE | --no-plot] [--picture still.png] [--animate landing.gif] [--list-parameters]
 
 Both FMUs are driven through fmpy's FMI 2.0 wrapper (`FMU2Slave`). Each communication step,
 DeckMotion's landing-spot motion becomes FlexGearLanding's seven deck inputs with the signs of
@@ -23,9 +24,13 @@ The deck inputs are set in initialization mode, before the gear's `fmi2ExitIniti
 where FlexGearLanding places the UAV `init.clearance` above the deck pose it reads (docs/LANDING.md
 §5). `--time-offset` (DeckMotion's `timeOffset`) picks which window of the sea the landing sees.
 
-The master is Jacobi-type: both FMUs step from t to t + h with inputs taken at t. It prints the
-landing metrics (`landing.*`) and, on request, writes a time plot (`--plot`), a drawing of the
-gear on the deck at one instant (`--picture`, `--picture-time`) and an animated GIF (`--animate`).
+The master is Jacobi-type: both FMUs step from t to t + h with inputs taken at t, at the points
+k·h, the last step shortened to end exactly at the stop time. `--set NAME=VALUE` sets a parameter
+of whichever FMU has it (SI units, converted by the variable's type). It prints the landing
+metrics (`landing.*`), the largest foot force, stress ratio and roll error over the whole run
+and once settled on the deck (`--settle` after touchdown), writes a CSV of every recorded
+variable (a row of names, a row of units) and a time plot, and on request a drawing of the gear
+on the deck at one instant (`--picture`, `--picture-time`) and an animated GIF (`--animate`).
 """
 
 from __future__ import annotations
@@ -42,15 +47,30 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from coupling import LANDING_DECK_TO_GEAR  # noqa: E402
+from coupling import (  # noqa: E402
+    LANDING_DECK_TO_GEAR,
+    Column,
+    FmuCallFailed,
+    finish_axes,
+    peak,
+    print_peaks,
+    save_figure,
+    shade_transient,
+    stacked_axes,
+    write_csv,
+)
 from deck_coupling import (  # noqa: E402
+    DECK_SEA,
     FixedSteps,
-    _Slave,
+    Recorder,
     add_master_arguments,
     deck_transfer,
+    fail,
     gear_and_deck,
     initialize,
     master_options,
+    prepare_parameters,
+    run_description,
     step_jacobi,
 )
 
@@ -59,6 +79,13 @@ from deck_coupling import (  # noqa: E402
 DEFAULT_TIME_OFFSET = 100.0
 # FlexGearLanding's `reference.source` (an Integer): 0 level (its default), 2 deck.
 REFERENCE_SOURCE_LEVEL = 0
+# The touchdown transient: the impact and the rebound of the feet, the legs' ringing and the
+# levelling loop ramping in (controller.rampTime, 0.2 s by default) are over about 1 s after the
+# first contact. Measured in the default window (touchdown at 0.143 s), the largest sampled foot
+# force, stress ratio and roll error from 0.5 / 1 / 2 s after touchdown: 173 / 129 / 122 N,
+# 0.267 / 0.262 / 0.258, 0.570 / 0.522 / 0.505 deg (at touchdown: 543 N, 0.526, 2.94 deg): from
+# 1 s on the gear rests on the moving deck and the figures change by a few per cent only.
+DEFAULT_SETTLING_AFTER_TOUCHDOWN = 1.0  # s
 
 # Metrics printed at the end, with their units.
 METRICS = (
@@ -69,7 +96,7 @@ METRICS = (
     ("landing.maxSpread", "m"),
     ("landing.maxRollError", "rad"),
 )
-# What the master records of the gear (Real, the metrics last), besides the Booleans below.
+# What the master records of the gear (Real, the metrics last, then the Booleans).
 GEAR_RECORDED = (
     "deck.x",
     "deck.y",
@@ -97,8 +124,10 @@ GEAR_RECORDED = (
     "control.desiredRoll",
     "stability.margin",
     *(name for name, _ in METRICS),
+    "footR.inContact",
+    "footL.inContact",
+    "landing.tippedOver",
 )
-GEAR_BOOLEANS = ("footR.inContact", "footL.inContact", "landing.tippedOver")
 # The gear's geometry, read once after initialization (for the drawings).
 GEAR_GEOMETRY = (
     "fuselage.radius",
@@ -113,13 +142,16 @@ DECK_RECORDED = ("sway", "heave", "roll")
 @dataclasses.dataclass
 class LandingRun:
     """The recorded landing: `time`, one array per recorded name (the gear's names, DeckMotion's
-    `sway`, `heave`, `roll`, and the Booleans as 0/1 floats), and the gear's geometry."""
+    `sway`, `heave`, `roll`, and the Booleans as 0/1 floats), the gear's geometry, the columns
+    (units) and what ran."""
 
     time: np.ndarray
     series: dict[str, np.ndarray]
     geometry: dict[str, float]
     time_offset: float
     passive: bool
+    columns: list[Column] = dataclasses.field(default_factory=list)
+    description: str = ""
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.series[name]
@@ -133,6 +165,34 @@ class LandingRun:
         out["landing.tippedOver"] = self.final("landing.tippedOver")
         return out
 
+    def column(self, name: str) -> Column:
+        (column,) = [c for c in self.columns if c.name == name]
+        return column
+
+    def display(self, name: str) -> np.ndarray:
+        """The series in its display unit (deg, mm, ...)."""
+        return self.column(name).display(self.series[name])
+
+    def settled_from(self, settling_after_touchdown: float) -> float:
+        """When the touchdown transient is over: `settling_after_touchdown` after the first
+        contact (infinite if the gear never touched)."""
+        touchdown = self.final("landing.touchdownTime")
+        return touchdown + settling_after_touchdown if touchdown >= 0 else math.inf
+
+    def peaks(self, settling_after_touchdown: float) -> list:
+        """Largest foot force, stress ratio and roll error, over the whole run (the touchdown
+        impact included) and once settled on the deck."""
+        since = self.settled_from(settling_after_touchdown)
+        force = np.maximum(self["footR.normalForce"], self["footL.normalForce"])
+        ratio = np.maximum(self["legR.stressRatio"], self["legL.stressRatio"])
+        roll_error = self.display("fuselage.roll") - self.display("control.desiredRoll")
+        roll_unit = self.column("fuselage.roll").display_unit
+        return [
+            peak("foot normal force", self.column("footR.normalForce").display_unit, self.time, force, since),
+            peak("leg stress ratio", "1", self.time, ratio, since),
+            peak("roll error fuselage.roll - control.desiredRoll", roll_unit, self.time, roll_error, since),
+        ]
+
 
 def run_landing(
     landing_fmu: str | os.PathLike | None = None,
@@ -144,67 +204,46 @@ def run_landing(
     passive: bool = False,
     input_derivatives: bool = True,
     reference_source: int = REFERENCE_SOURCE_LEVEL,
-    gear_parameters: dict[str, float] | None = None,
-    deck_parameters: dict[str, float] | None = None,
+    gear_parameters: dict[str, object] | None = None,
+    deck_parameters: dict[str, object] | None = None,
 ) -> LandingRun:
     """Land FlexGearLanding on DeckMotion's spot from 0 to `stop_time`, communication step `step_size`.
 
     `time_offset` is DeckMotion's `timeOffset` (which window of the sea), `sea_state` its
     `seaState` (None: the FMU's default, 6), `passive` sets `controller.enabled = false`.
-    `gear_parameters` / `deck_parameters` are further Real start values (e.g.
-    `{"init.sinkRate": 1.0}`).
+    `gear_parameters` / `deck_parameters` are further start values by name, set with the
+    variable's type, and win over the arguments before them (e.g. `{"init.sinkRate": 1.0}`).
+    Raises FmuCallFailed (the FMU's reason) if an FMU refuses a value or a step.
     """
     steps = FixedSteps(stop_time, step_size, input_derivatives)
+    deck_start = {"timeOffset": float(time_offset)}
+    if sea_state is not None:
+        deck_start["seaState"] = int(sea_state)
+    deck_start.update(deck_parameters or {})
+    gear_start = {"reference.source": int(reference_source), "controller.enabled": not passive, **(gear_parameters or {})}
     with gear_and_deck(landing_fmu, "FlexGearLanding", deck_fmu, "deck-landing-") as (gear, deck):
-        deck_start = {"timeOffset": float(time_offset), **(deck_parameters or {})}
-        return _co_simulate(
-            gear, deck, steps, deck_start, sea_state, passive, reference_source, gear_parameters or {}, time_offset
+        pass_deck_motion = deck_transfer(gear, deck, LANDING_DECK_TO_GEAR, steps.input_derivatives)
+        # The deck's initial pose is passed in the gear's initialization mode, where the gear is placed.
+        initialize(
+            gear, deck, steps.stop_time, pass_deck_motion,
+            lambda: deck.set_values(deck_start), lambda: gear.set_values(gear_start),
         )
-
-
-def _co_simulate(
-    gear: _Slave,
-    deck: _Slave,
-    steps: FixedSteps,
-    deck_parameters: dict[str, float],
-    sea_state: int | None,
-    passive: bool,
-    reference_source: int,
-    gear_parameters: dict[str, float],
-    time_offset: float,
-) -> LandingRun:
-    recorded = gear.vr(GEAR_RECORDED)
-    booleans = gear.vr(GEAR_BOOLEANS)
-    deck_recorded = deck.vr(DECK_RECORDED)
-    pass_deck_motion = deck_transfer(gear, deck, LANDING_DECK_TO_GEAR, steps.input_derivatives)
-
-    def set_deck() -> None:
-        deck.set_reals(deck_parameters)
-        if sea_state is not None:
-            deck.slave.setInteger(deck.vr(["seaState"]), [int(sea_state)])
-
-    def set_gear() -> None:
-        gear.slave.setInteger(gear.vr(["reference.source"]), [int(reference_source)])
-        gear.slave.setBoolean(gear.vr(["controller.enabled"]), [not passive])
-        gear.set_reals(gear_parameters)
-
-    # The deck's initial pose is passed in the gear's initialization mode, where the gear is placed.
-    initialize(gear, deck, steps.stop_time, pass_deck_motion, set_deck, set_gear)
-    geometry = dict(zip(GEAR_GEOMETRY, gear.slave.getReal(gear.vr(GEAR_GEOMETRY))))
-
-    time = steps.points()
-    n_real, n_bool = len(recorded), len(booleans)
-    rows = np.empty((len(time), n_real + n_bool + len(deck_recorded)))
-
-    def record(k: int) -> None:
-        rows[k, :n_real] = gear.slave.getReal(recorded)
-        rows[k, n_real : n_real + n_bool] = gear.slave.getBoolean(booleans)
-        rows[k, n_real + n_bool :] = deck.slave.getReal(deck_recorded)
-
-    step_jacobi(gear, deck, time, pass_deck_motion, record)
-    names = GEAR_RECORDED + GEAR_BOOLEANS + DECK_RECORDED
-    series = {n: rows[:, i] for i, n in enumerate(names)}
-    return LandingRun(time=time, series=series, geometry=geometry, time_offset=time_offset, passive=passive)
+        geometry = gear.get_values(GEAR_GEOMETRY)
+        sea = deck.get_values(DECK_SEA)
+        passive = not gear.get_values(["controller.enabled"])["controller.enabled"]
+        time = steps.points()
+        record = Recorder(len(time), [(gear, GEAR_RECORDED), (deck, DECK_RECORDED)])
+        step_jacobi(gear, deck, time, pass_deck_motion, record)
+    mode = "passive gear" if passive else "active gear (levelling)"
+    return LandingRun(
+        time=time,
+        series=record.series(),
+        geometry=geometry,
+        time_offset=float(sea["timeOffset"]),
+        passive=passive,
+        columns=record.columns,
+        description=f"{run_description('FlexGearLanding', sea, steps)}, {mode}",
+    )
 
 
 # ---- derived quantities -----------------------------------------------------------------------
@@ -243,99 +282,93 @@ def slide(run: LandingRun) -> np.ndarray:
 # ---- time plot --------------------------------------------------------------------------------
 
 
-def plot_landing(run: LandingRun, path: str | os.PathLike) -> None:
+def plot_landing(run: LandingRun, path: str | os.PathLike, settled_from: float | None = None) -> Path:
     """Heights (deck spot, fuselage, feet), the fuselage's clearance above the deck, roll (deck,
     fuselage, relative), foot normal forces, leg stress ratios and the gear's slide along the deck
-    over time, stacked, into a PNG/SVG/PDF."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    deg = 180.0 / math.pi
+    over time, stacked, in display units, into a PNG (SVG/PDF by the suffix). `settled_from`
+    greys the touchdown transient before it."""
     t = run.time
     touchdown = run.final("landing.touchdownTime")
-    fig, axes = plt.subplots(6, 1, figsize=(9, 14.5), sharex=True, constrained_layout=True)
-    mode = "passive gear" if run.passive else "active gear (levelling)"
-    fig.suptitle(f"FlexGearLanding on DeckMotion: {mode}, sea window timeOffset = {run.time_offset:g} s", fontsize=12)
+    fig, axes = stacked_axes(6, run.description, panel_height=2.1)
+    deg = run.column("deck.roll").display_unit
 
     ax = axes[0]
-    ax.plot(t, run["deck.y"], color="tab:blue", label="deck spot deck.y (= -heave)")
-    ax.plot(t, run["fuselage.y"], color="tab:red", label="fuselage centre fuselage.y")
-    ax.plot(t, run["footR.position.y"], color="tab:green", lw=0.9, label="right foot")
-    ax.plot(t, run["footL.position.y"], color="tab:olive", lw=0.9, ls="--", label="left foot")
-    ax.set_ylabel("height [m]")
+    ax.plot(t, run["deck.y"], color="tab:blue", lw=1.4, label="deck spot deck.y\n(= -DeckMotion heave)")
+    ax.plot(t, run["fuselage.y"], color="tab:red", lw=1.4, label="fuselage centre fuselage.y")
+    # The feet move together (within millimetres of each other): a wide pale band and a dark
+    # dashed line on it keep both visible.
+    ax.plot(t, run["footR.position.y"], color="tab:green", lw=4.0, alpha=0.35, label="right foot footR.position.y")
+    ax.plot(t, run["footL.position.y"], color="black", lw=1.0, ls="--", label="left foot footL.position.y")
+    ax.set_ylabel(f"height [{run.column('deck.y').display_unit}]")
     ax.set_title("Heights (inertial, y up)", fontsize=10, loc="left")
 
     ax = axes[1]
-    ax.plot(t, 1e3 * run["fuselage.deckClearance"], color="tab:red", label="fuselage.deckClearance")
+    ax.plot(t, run.display("fuselage.deckClearance"), color="tab:red", label="fuselage.deckClearance")
     ax.set_ylim(bottom=0.0)
-    ax.set_ylabel("clearance [mm]")
+    ax.set_ylabel(f"clearance [{run.column('fuselage.deckClearance').display_unit}]")
     ax.set_title("Fuselage's lowest point above the deck (0: it hits the deck)", fontsize=10, loc="left")
 
     ax = axes[2]
-    ax.plot(t, deg * run["deck.roll"], color="tab:blue", label="deck roll deck.roll (= -roll)")
-    ax.plot(t, deg * run["fuselage.roll"], color="tab:red", label="fuselage roll")
-    ax.plot(t, deg * run["fuselage.rollRelativeToDeck"], color="tab:purple", label="fuselage relative to deck")
-    ax.set_ylabel("roll [deg]")
+    ax.plot(t, run.display("deck.roll"), color="tab:blue", lw=1.4, label="deck roll deck.roll\n(= -DeckMotion roll)")
+    ax.plot(t, run.display("fuselage.roll"), color="tab:red", lw=1.4, label="fuselage.roll")
+    ax.plot(t, run.display("control.desiredRoll"), color="black", lw=0.9, ls=":", label="control.desiredRoll")
+    ax.plot(t, run.display("fuselage.rollRelativeToDeck"), color="tab:purple", lw=1.0, ls="--", label="fuselage.rollRelativeToDeck")
+    ax.set_ylabel(f"roll [{deg}]")
     ax.set_title("Roll (counter-clockwise seen from astern)", fontsize=10, loc="left")
 
-    ax = axes[3]
-    ax.plot(t, run["footR.normalForce"], color="tab:green", label="right foot")
-    ax.plot(t, run["footL.normalForce"], color="tab:olive", ls="--", label="left foot")
-    ax.set_ylabel("normal force [N]")
-    ax.set_title("Deck normal force on the feet", fontsize=10, loc="left")
-
-    ax = axes[4]
-    ax.plot(t, run["legR.stressRatio"], color="tab:green", label="right leg")
-    ax.plot(t, run["legL.stressRatio"], color="tab:olive", ls="--", label="left leg")
-    ax.axhline(1.0, color="black", lw=0.8, ls=":", label="yield (ratio 1)")
-    ax.set_ylim(bottom=0.0)
-    ax.set_ylabel("stress ratio [1]")
-    ax.set_title("Leg stress over allowable stress", fontsize=10, loc="left")
+    for ax, name, unit_name, what in (
+        (axes[3], "normalForce", "normal force", "Deck normal force on the feet"),
+        (axes[4], "stressRatio", "stress ratio", "Leg stress over allowable stress (1: yield)"),
+    ):
+        right, left = f"footR.{name}", f"footL.{name}"
+        if name == "stressRatio":
+            right, left = "legR.stressRatio", "legL.stressRatio"
+        ax.plot(t, run.display(right), color="tab:green", lw=1.3, label=right)
+        ax.plot(t, run.display(left), color="black", lw=1.0, ls="--", label=left)
+        ax.set_ylim(bottom=0.0)
+        ax.set_ylabel(f"{unit_name} [{run.column(right).display_unit or '1'}]")
+        ax.set_title(what, fontsize=10, loc="left")
 
     ax = axes[5]
-    ax.plot(t, 1e3 * slide(run), color="tab:brown", label="slide of the contact midpoint along the deck")
-    ax.axhline(1e3 * run.final("landing.maxSlide"), color="tab:brown", lw=0.8, ls=":", label="landing.maxSlide (FMU)")
-    ax.set_ylabel("slide [mm]")
-    ax.set_xlabel("time [s]")
+    mm = run.column("landing.maxSlide")
+    ax.plot(t, mm.display(slide(run)), color="tab:brown", label="slide of the contact\nmidpoint along the deck")
+    ax.axhline(float(mm.display(run.final("landing.maxSlide"))), color="tab:brown", lw=0.8, ls=":", label="landing.maxSlide (FMU)")
+    ax.set_ylabel(f"slide [{mm.display_unit}]")
     ax.set_title("Gear slide along the deck since both feet touched", fontsize=10, loc="left")
 
-    for ax in axes:
-        if touchdown >= 0:
-            ax.axvline(touchdown, color="grey", lw=0.8, ls="-.")
-        ax.grid(True, lw=0.4, alpha=0.6)
-        ax.legend(fontsize=8, loc="best")
+    if settled_from is not None:
+        shade_transient(axes, settled_from, t)
     if touchdown >= 0:
-        axes[0].annotate(
-            f" touchdown {touchdown:.3f} s", xy=(touchdown, 0.02), xycoords=("data", "axes fraction"), fontsize=8, color="grey"
-        )
-    axes[-1].set_xlim(t[0], t[-1])
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+        for i, ax in enumerate(axes):
+            ax.axvline(touchdown, color="grey", lw=0.9, ls="-.", label=f"touchdown {touchdown:.3f} s" if i == 0 else None)
+    finish_axes(axes, t)
+    return save_figure(fig, path)
 
 
 def print_metrics(run: LandingRun, out=sys.stdout) -> None:
-    for name, unit in METRICS:
-        value = run.final(name)
-        shown = f"{math.degrees(value):.3f} deg" if unit == "rad" else f"{value:.4g} {unit}"
-        print(f"{name:<24} = {shown}", file=out)
+    """The FMU's landing metrics (held over the run), in display units."""
+    for name, _ in METRICS:
+        column = run.column(name)
+        print(f"{name:<24} = {float(column.display(run.final(name))):.4g} {column.display_unit or '1'}", file=out)
     print(f"{'landing.tippedOver':<24} = {bool(run.final('landing.tippedOver'))}", file=out)
     both = bool(run.final("footR.inContact")) and bool(run.final("footL.inContact"))
     print(f"{'both feet on the deck':<24} = {both} (at {run.time[-1]:g} s)", file=out)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--landing", help="FlexGearLanding.fmu (default: <target>/fmu/FlexGearLanding.fmu)")
-    add_master_arguments(parser, "stop time", stop_time=5.0, step_size=0.001)
-    parser.add_argument(
-        "--time-offset", type=float, default=DEFAULT_TIME_OFFSET,
-        help=f"DeckMotion's timeOffset: which window of the sea [s] (default {DEFAULT_TIME_OFFSET:g})",
+    parser = argparse.ArgumentParser(
+        description=__doc__.split("\n\n")[0],
+        epilog="Output: the landing metrics, a table of the largest foot force, stress ratio and roll error "
+        "over the whole run and once settled (--settle after touchdown), a CSV (row 1 variable names, row 2 "
+        "units) and a plot. See README.md, 'Python examples'.",
     )
-    parser.add_argument("--sea-state", type=int, help="DeckMotion's seaState, 2..8 (default: the FMU's, 6)")
+    parser.add_argument("--landing", help="FlexGearLanding.fmu (default: <target>/fmu/FlexGearLanding.fmu)")
+    add_master_arguments(
+        parser, "stop time", stop_time=5.0, step_size=0.001, time_offset=DEFAULT_TIME_OFFSET,
+        settling_help="settling time after the touchdown: the settled figures are taken from then on",
+        settling_time=DEFAULT_SETTLING_AFTER_TOUCHDOWN, output_name="deck_landing",
+    )
     parser.add_argument("--passive", action="store_true", help="passive gear (controller.enabled = false)")
-    parser.add_argument("--plot", help="time plot to write (PNG, SVG or PDF)")
     parser.add_argument("--picture", help="drawing of the gear on the deck at --picture-time (PNG)")
     parser.add_argument("--picture-time", type=float, help="time of --picture [s] (default: the largest stress)")
     parser.add_argument("--animate", help="animated GIF of the landing")
@@ -343,23 +376,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--slow-motion", type=float, default=2.0, help="GIF time stretch (default 2: half speed)")
     args = parser.parse_args(argv)
     try:
+        parameters = prepare_parameters(parser, args, args.landing, "FlexGearLanding")
+        if parameters is None:
+            return 0
         run = run_landing(
             args.landing,
             time_offset=args.time_offset,
-            sea_state=args.sea_state,
             passive=args.passive,
+            gear_parameters=parameters["gear"],
+            deck_parameters=parameters["deck"],
             **master_options(args),
         )
-    except (ValueError, FileNotFoundError, KeyError) as e:
-        print(f"deck_landing: error: {e}", file=sys.stderr)
-        return 1
-    except Exception as e:  # an FMI call that failed: fmpy raises its own exception type
-        print(f"deck_landing: the co-simulation failed: {e}", file=sys.stderr)
-        return 1
+    except (FmuCallFailed, FileNotFoundError) as e:
+        return fail(parser, e)
+    print(run.description)
     print_metrics(run)
-    if args.plot:
-        plot_landing(run, args.plot)
-        print(f"wrote {args.plot}")
+    print("sampled at the communication points (the FMU's landing.* maxima are over its internal steps):")
+    print_peaks(run.peaks(args.settle), sys.stdout)
+    print(f"wrote {write_csv(args.csv, run.time, run.columns, run.series)}")
+    if not args.no_plot:
+        print(f"wrote {plot_landing(run, args.plot, run.settled_from(args.settle))}")
     if args.picture or args.animate:
         import landing_drawing
 
