@@ -164,8 +164,8 @@ def write_csv(path: str | os.PathLike, time: np.ndarray, columns: Sequence[Colum
     """Write the run as CSV: a header row of variable names (`time`, then each FMU's names as
     they are in its modelDescription), a second row of their units (SI, from the
     modelDescription; empty for Integers, Booleans and dimensionless variables without a unit),
-    then one row per communication point. Reals are written with all 17 significant digits,
-    Integers and Booleans as integers."""
+    then one row per communication point. Reals are written in full precision (the shortest text
+    that reads back to the same float), Integers and Booleans as integers."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     columns = [TIME_COLUMN, *columns]
