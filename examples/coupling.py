@@ -14,6 +14,7 @@ import csv
 import dataclasses
 import math
 import os
+import sys
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -44,6 +45,19 @@ def default_output_dir() -> Path:
     """Where the examples write their CSV and plots unless told otherwise: `<cargo target
     dir>/examples` (inside the ignored target directory, so a run never dirties the work tree)."""
     return default_fmu_dir().parent / "examples"
+
+
+def run_command_line(main) -> None:
+    """`sys.exit(main())`, without a traceback when the reader of stdout goes away early
+    (`script.py | head`): Python's recommended handling of SIGPIPE's BrokenPipeError."""
+    try:
+        status = main()
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # The interpreter flushes stdout again at exit: point it at /dev/null first.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        status = 1
+    sys.exit(status)
 
 
 # ---- the communication grid --------------------------------------------------------------------
@@ -96,14 +110,26 @@ class FmuCallFailed(Exception):
 
 
 class FmuLog:
-    """The fmi2CallbackFunctions of one instance whose logger keeps the FMU's messages.
+    """The fmi2CallbackFunctions whose logger keeps every FMU's messages, by instance name.
 
     fmpy's native proxy (`addLoggerProxy`) formats the printf-style message in C before the
-    Python callback runs. `since(mark)` gives the messages logged after `len(log)` was `mark`."""
+    Python callback runs, but it keeps ONE Python logger for the whole process (a static in
+    fmpy's logging library): whichever struct was registered last receives the messages of
+    every instance. So there is one shared log (`FmuLog.shared()`), registered again before
+    each instantiation (in case other code registered its own since), and messages are told
+    apart by the instance name the FMU passes. `since(mark, instance)` gives an instance's
+    messages logged after `len(log)` was `mark`."""
+
+    _shared: FmuLog | None = None
+
+    @classmethod
+    def shared(cls) -> FmuLog:
+        if cls._shared is None:
+            cls._shared = cls()
+        cls._shared.register()
+        return cls._shared
 
     def __init__(self) -> None:
-        from ctypes import byref
-
         from fmpy import calloc, free
         from fmpy.fmi2 import (
             fmi2CallbackAllocateMemoryTYPE,
@@ -111,25 +137,34 @@ class FmuLog:
             fmi2CallbackFunctions,
             fmi2CallbackLoggerTYPE,
         )
-        from fmpy.logging import addLoggerProxy
 
-        self.messages: list[tuple[int, str]] = []
+        self.messages: list[tuple[str, int, str]] = []
         self.callbacks = fmi2CallbackFunctions()
         # The thunks live as long as this object: the FMU keeps the struct's pointer.
         self._logger = fmi2CallbackLoggerTYPE(self._log)
-        self.callbacks.logger = self._logger
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+
+    def register(self) -> None:
+        """Make this log fmpy's proxy target: the proxy takes the struct's logger as its target
+        and puts itself in its place, so the Python logger is put back first (registering the
+        proxy as its own target would recurse)."""
+        from ctypes import byref
+
+        from fmpy.logging import addLoggerProxy
+
+        self.callbacks.logger = self._logger
         addLoggerProxy(byref(self.callbacks))
 
-    def _log(self, _env, _instance, status, _category, message) -> None:
-        self.messages.append((status, (message or b"").decode("utf-8", "replace")))
+    def _log(self, _env, instance, status, _category, message) -> None:
+        name = (instance or b"").decode("utf-8", "replace")
+        self.messages.append((name, status, (message or b"").decode("utf-8", "replace")))
 
     def __len__(self) -> int:
         return len(self.messages)
 
-    def since(self, mark: int) -> list[str]:
-        return [text for _, text in self.messages[mark:]]
+    def since(self, mark: int, instance: str) -> list[str]:
+        return [text for name, _, text in self.messages[mark:] if name == instance]
 
 
 # ---- CSV ---------------------------------------------------------------------------------------

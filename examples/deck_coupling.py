@@ -65,6 +65,7 @@ from coupling import (  # noqa: E402
     finish_axes,
     peak,
     print_peaks,
+    run_command_line,
     save_figure,
     shade_transient,
     stacked_axes,
@@ -133,7 +134,8 @@ class _Slave:
         self.variables = {v.name: v for v in self.description.modelVariables}
         self.vrs = {name: v.valueReference for name, v in self.variables.items()}
         unzipdir = extract(os.fspath(fmu_path), unzipdir=os.path.join(workdir, instance_name))
-        self.log = FmuLog()
+        self.instance_name = instance_name
+        self.log = FmuLog.shared()
         # The current communication point (for messages), the worst status returned so far, and
         # whether the instance left initialization mode (only then is fmi2Terminate allowed).
         self.time: float | None = None
@@ -145,11 +147,12 @@ class _Slave:
             modelIdentifier=self.description.coSimulation.modelIdentifier,
             instanceName=instance_name,
         )
+        mark = len(self.log)
         try:
             self.slave.instantiate(callbacks=self.log.callbacks)
         except Exception:  # fmpy raises a bare Exception when fmi2Instantiate returns NULL
             self.status = FMI2_FATAL
-            raise FmuCallFailed(self.model, "fmi2Instantiate", FMI2_ERROR, None, self.log.since(0)) from None
+            raise FmuCallFailed(self.model, "fmi2Instantiate", FMI2_ERROR, None, self.log.since(mark, instance_name)) from None
 
     def call(self, function: str, *args):
         """`self.slave.<function>(*args)`; a status of fmi2Discard or worse raises FmuCallFailed
@@ -159,7 +162,7 @@ class _Slave:
             return getattr(self.slave, function)(*args)
         except FMICallException as e:
             self.status = max(self.status, e.status)
-            raise FmuCallFailed(self.model, e.function, e.status, self.time, self.log.since(mark)) from None
+            raise FmuCallFailed(self.model, e.function, e.status, self.time, self.log.since(mark, self.instance_name)) from None
 
     def variable(self, name: str):
         try:
@@ -719,4 +722,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command_line(main)

@@ -54,6 +54,7 @@ from coupling import (  # noqa: E402
     finish_axes,
     peak,
     print_peaks,
+    run_command_line,
     save_figure,
     shade_transient,
     stacked_axes,
@@ -410,4 +411,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command_line(main)

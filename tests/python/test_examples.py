@@ -177,6 +177,14 @@ def test_a_refused_parameter_is_one_message_with_the_fmus_reason(tmp_path, flexg
     assert_one_error_line(child, "deck_coupling.py", "fmi2SetReal", "leg.length must be >= 0, got -1")
 
 
+def test_the_deck_fmus_reason_reaches_the_message(tmp_path, flexgear_path, deck_path):
+    """DeckMotion is instantiated before the gear; fmpy's logger proxy keeps one Python logger
+    per process, so a logger per instance would hand DeckMotion's messages to the gear's log
+    and the message would have no reason."""
+    child = run_example("deck_coupling.py", *coupling_args(tmp_path, flexgear_path, deck_path, "--sea-state", "12"), expect=RUN_FAILED)
+    assert_one_error_line(child, "deck_coupling.py", "DeckMotion: fmi2SetInteger", "seaState must be <= 8, got 12")
+
+
 def test_a_refused_initialization_is_one_message_with_the_fmus_reason(tmp_path, landing_path, deck_path):
     """FlexGearLanding checks related parameters at fmi2ExitInitializationMode."""
     args = landing_args(tmp_path, landing_path, deck_path, "--stop", "0.1", "--set", "friction.coulomb=10")
@@ -197,7 +205,7 @@ def test_an_error_in_a_step_frees_without_terminating(flexgear_path, deck_path):
     error = failure.value
     assert error.__cause__ is None and error.__suppress_context__
     assert error.status == deck_coupling.FMI2_ERROR and "passes the stop time" in str(error)
-    assert gear.log.since(messages_before) == error.messages, "the gear logged more after the failure"
+    assert gear.log.since(messages_before, "gear") == error.messages, "the gear logged more after the failure"
     assert deck.status == 0
 
 
