@@ -311,4 +311,5 @@ def shade_transient(axes, settled_from: float, time: np.ndarray) -> None:
         return
     end = min(settled_from, float(time[-1]))
     for i, ax in enumerate(axes):
-        ax.axvspan(float(time[0]), end, color="0.85", alpha=0.5, lw=0, label=f"settling (t < {settled_from:.4g} s)" if i == 0 else None)
+        label = f"settling (t < {settled_from:.4g} s)" if i == 0 else None
+        ax.axvspan(float(time[0]), end, color="0.85", alpha=0.5, lw=0, label=label)

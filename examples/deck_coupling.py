@@ -192,7 +192,7 @@ class _Slave:
 
     def get_values(self, names: Sequence[str]) -> dict[str, object]:
         """Read variables by name, each with the fmi2Get function of its type."""
-        getters = {"Real": "getReal", "Integer": "getInteger", "Enumeration": "getInteger", "Boolean": "getBoolean", "String": "getString"}
+        getters = {**Recorder.GETTERS, "String": "getString"}
         return {n: self.call(getters[self.variable(n).type], [self.variable(n).valueReference])[0] for n in names}
 
     def column(self, name: str) -> Column:
@@ -444,7 +444,10 @@ def route_parameters(assignments: Sequence[tuple[str, str]], descriptions: dict[
         (role,) = owners
         variable = everything[role][name]
         if variable.causality != "parameter":
-            raise ParameterError(f"{models[role]} {name} is {'an' if variable.causality[0] in 'aeiou' else 'a'} {variable.causality} variable, not a parameter: it cannot be set")
+            article = "an" if variable.causality[0] in "aeiou" else "a"
+            raise ParameterError(
+                f"{models[role]} {name} is {article} {variable.causality} variable, not a parameter: it cannot be set"
+            )
         routed[role][name] = convert_value(models[role], variable, text)
     return routed
 
@@ -654,7 +657,10 @@ def plot_coupling(run: CouplingRun, path: str | os.PathLike, settled_from: float
     unit = run.column("reference.roll").display_unit
     # The fuselage follows the reference within a thousandth of a degree: a wide pale band for the
     # reference and a dark dashed line on it keep both visible.
-    ax.plot(t, run.display("reference.roll"), color="tab:blue", lw=4.0, alpha=0.35, label="reference.roll\n(= deck.roll = -DeckMotion roll)")
+    ax.plot(
+        t, run.display("reference.roll"), color="tab:blue", lw=4.0, alpha=0.35,
+        label="reference.roll\n(= deck.roll = -DeckMotion roll)",
+    )
     ax.plot(t, run.display("fuselage.roll"), color="black", lw=1.1, ls="--", label="fuselage.roll")
     ax.set_ylabel(f"roll [{unit}]")
     ax.set_title("Roll in the gear's frame (counter-clockwise seen from astern)", fontsize=10, loc="left")
