@@ -242,10 +242,10 @@ def print_peaks(peaks: Sequence[Peak], out) -> None:
     """A table of the peaks: the whole run (start-up transient included) and the settled part."""
     settled_from = peaks[0].settled_from
     width = max(len(p.label) + len(p.unit) + 3 for p in peaks)
-    head = f"after settling (t >= {settled_from:.4g} s)"
+    head = f"after settling (t >= {settled_from:.4g} s)" if math.isfinite(settled_from) else "after settling (never: no touchdown)"
     print(f"{'largest magnitude':<{width}}  {'whole run':>12}  {head}", file=out)
     for p in peaks:
-        settled = f"{p.settled:.4g}" if p.settled is not None else "n/a: the run ends before settling"
+        settled = f"{p.settled:.4g}" if p.settled is not None else "n/a: not settled before the stop time"
         print(f"{p.label + ' [' + p.unit + ']':<{width}}  {p.whole_run:>12.4g}  {settled}", file=out)
 
 
@@ -254,6 +254,9 @@ def print_peaks(peaks: Sequence[Peak], out) -> None:
 # Legend text size and the figure's width per panel; the legends sit right of the panels.
 LEGEND_FONT_SIZE = 8
 FIGURE_WIDTH = 11.0  # inches
+# A run of at most this many communication points gets a marker at each: with coarse steps the
+# straight segments between them are the plot's interpolation, not the model's motion.
+MARKED_POINTS = 120
 
 
 def pyplot():
@@ -276,10 +279,16 @@ def stacked_axes(rows: int, title: str, panel_height: float = 2.3):
 
 def finish_axes(axes, time: np.ndarray) -> None:
     """Readable ticks (at most ~8 round values per axis), a grid, the legend outside on the right,
-    the time axis labelled on the last panel with ticks on every panel."""
+    the time axis labelled on the last panel with ticks on every panel; markers at the samples of
+    a coarse run."""
     from matplotlib.ticker import AutoMinorLocator, MaxNLocator
 
     for ax in axes:
+        if len(time) <= MARKED_POINTS:
+            for line in ax.get_lines():
+                if len(line.get_xdata()) == len(time):
+                    line.set_marker(".")
+                    line.set_markersize(6 if line.get_linewidth() > 2 else 4)
         if ax.get_yscale() == "linear":
             ax.yaxis.set_major_locator(MaxNLocator(nbins=6, steps=[1, 2, 2.5, 5, 10]))
             ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=True)

@@ -290,7 +290,8 @@ def plot_landing(run: LandingRun, path: str | os.PathLike, settled_from: float |
     greys the touchdown transient before it."""
     t = run.time
     touchdown = run.final("landing.touchdownTime")
-    fig, axes = stacked_axes(6, run.description, panel_height=2.1)
+    title = run.description + ("" if touchdown >= 0 else "\nno touchdown before the stop time")
+    fig, axes = stacked_axes(6, title, panel_height=2.1)
     deg = run.column("deck.roll").display_unit
 
     ax = axes[0]
@@ -337,7 +338,7 @@ def plot_landing(run: LandingRun, path: str | os.PathLike, settled_from: float |
     ax.set_ylabel(f"slide [{mm.display_unit}]")
     ax.set_title("Gear slide along the deck since both feet touched", fontsize=10, loc="left")
 
-    if settled_from is not None:
+    if settled_from is not None and math.isfinite(settled_from):
         shade_transient(axes, settled_from, t)
     if touchdown >= 0:
         for i, ax in enumerate(axes):
