@@ -160,6 +160,8 @@ pub struct LandingPlant {
     pub(super) dynamics: Dynamics,
     evaluation: Evaluation,
     pub(super) linearization: Linearization,
+    /// States interpolated while the touchdown is located (allocated once).
+    crossing_scratch: Vec<f64>,
 }
 
 impl LandingPlant {
@@ -209,6 +211,7 @@ impl LandingPlant {
             kinematics,
             dynamics,
             evaluation: Evaluation::default(),
+            crossing_scratch: vec![0.0; layout.dimension()],
         })
     }
 
@@ -412,11 +415,69 @@ impl LandingPlant {
             && self.params.activation.engage == Engage::AtTouchdown
             && self.metrics.touched_down()
         {
-            self.engaged_at = Some(self.metrics.touchdown_time);
+            self.engaged_at = Some(t);
         }
         Ok(())
     }
+
+    /// [`LandingPlant::accept`] at a point `(t, y)` inside or at the end
+    /// of the accepted `step`: when that point is the first with a foot on
+    /// the deck, `landing.touchdownTime` becomes the time the lowest foot
+    /// reached the deck on the step's dense output (located to the
+    /// resolution of time by [`AcceptedStep::first_crossing`]), not the
+    /// point where it was found in contact. The loop still engages at
+    /// `t`: the step up to it was integrated without it.
+    pub fn accept_in_step(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        step: &AcceptedStep<'_>,
+    ) -> Result<(), LandingError> {
+        let airborne = !self.metrics.touched_down();
+        self.accept(t, y)?;
+        if airborne && self.metrics.touched_down() {
+            let mut scratch = std::mem::take(&mut self.crossing_scratch);
+            let touchdown = step.first_crossing(|t, y| self.lowest_gap(t, y), &mut scratch);
+            self.crossing_scratch = scratch;
+            if let Some(touchdown) = touchdown.filter(|&time| time <= t) {
+                self.metrics.touchdown_time = touchdown;
+            }
+        }
+        Ok(())
+    }
+
+    /// The gap of the lower foot to the deck at `(t, y)` \[m\] (negative
+    /// in contact), as [`FootContact`] measures it.
+    fn lowest_gap(&mut self, t: f64, y: &[f64]) -> f64 {
+        self.update_kinematics(y);
+        let deck = self.inputs.deck(t);
+        let centre = Vector2::new(y[X], y[Y]);
+        [0, 1]
+            .map(|leg| deck.height(&(centre + self.kinematics.foot(leg).centre.position)))
+            .into_iter()
+            .fold(f64::INFINITY, f64::min)
+            - self.params.foot.radius
+    }
 }
+
+/// How much looser the bristles' tolerance is than their size alone would
+/// give. Their error reaches the positions only through the friction
+/// force, damped by the contact, so the error control need not resolve
+/// them to 4e-6 of their range. Measured on the default landing at the
+/// default tolerance (`cargo bench --bench landing`; positions against a
+/// tolerance-1e-12 run, the worst at every 1-ms point of
+/// `tests/landing_simulation.rs`):
+///
+/// | relaxation | steps | CPU | position at 5 s | worst at the 1-ms points |
+/// |---|---|---|---|---|
+/// | 1 | 716 | 8.9 ms | 8.2e-8 m | 2.3e-7 m |
+/// | 10 | 534 | 6.6 ms | 2.0e-8 m | |
+/// | 30 | 481 | 5.9 ms | 3.5e-8 m | 7.0e-7 m |
+/// | 100 | 447 | 5.4 ms | 3.6e-8 m | 1.07e-6 m |
+///
+/// 30 is the loosest of these that keeps every interpolated position
+/// within 1e-6 m.
+const BRISTLE_RELAXATION: f64 = 30.0;
 
 /// `ω₁ · 1 s`: the tolerance factor of the rates. A rate error at the
 /// (relaxed) tolerance moves the positions by at most their own tolerance
@@ -473,15 +534,17 @@ impl StiffSystem for LandingPlant {
 
     /// The bristle states get `solver.absoluteTolerance` scaled to their
     /// size: `|z| ≤ μ_s/σ₀` (7e-5 m by default), against positions of the
-    /// order of the leg length `l`, so their factor is `μ_s/(σ₀ l)` (at
-    /// most 1). The rates `q̇` get `velocity_factor`: the tolerances are
+    /// order of the leg length `l`, relaxed by [`BRISTLE_RELAXATION`]: their
+    /// factor is `30 μ_s/(σ₀ l)` (at most 1). The rates `q̇` get
+    /// `velocity_factor`: the tolerances are
     /// stated for positions (m, rad), and a rate error `ε` in a motion of
     /// frequency `ω` moves the positions by about `ε/ω`.
     fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
         factors.fill(1.0);
         factors[self.layout.qd()].fill(velocity_factor(&self.chain));
         let f = &self.params.friction;
-        let scale = (f.static_coefficient / (f.sigma0 * self.section.length)).min(1.0);
+        let scale =
+            (BRISTLE_RELAXATION * f.static_coefficient / (f.sigma0 * self.section.length)).min(1.0);
         if f.is_on() {
             for leg in 0..2 {
                 factors[self.layout.bristle(leg)] = scale;
@@ -496,12 +559,13 @@ impl StiffSystem for LandingPlant {
         factors[self.layout.qd()].fill(velocity_factor(&self.chain));
     }
 
-    /// The discrete states after each accepted step: [`LandingPlant::accept`]
-    /// (not for a step that ends after `discrete_until`).
+    /// The discrete states after each accepted step:
+    /// [`LandingPlant::accept_in_step`] (not for a step that ends after
+    /// `discrete_until`).
     fn accepted_step(&mut self, step: &AcceptedStep<'_>) -> Result<(), LandingError> {
         if step.t > self.discrete_until {
             return Ok(());
         }
-        self.accept(step.t, step.y)
+        self.accept_in_step(step.t, step.y, step)
     }
 }

@@ -381,8 +381,12 @@ impl LandingSimulation {
         self.ahead = Some(end);
         self.interpolate(end);
         let engaged_at = self.plant.engaged_at;
+        let step = self
+            .integrator
+            .last_step()
+            .expect("an integrator ahead has a last step");
         self.plant
-            .accept(end, &self.reported)
+            .accept_in_step(end, &self.reported, &step)
             .map_err(|source| SolverError::System { t: end, source })?;
         // Engaging the loop there changes the control torque the
         // evaluation computed.

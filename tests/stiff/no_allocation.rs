@@ -41,7 +41,7 @@ fn stepping_allocates_nothing() {
             let last = rodas.last_step().unwrap();
             last.interpolate(0.5 * (last.t_start + last.t), &mut out);
             let mut scratch = [0.0; 2];
-            black_box(last.first_crossing(|y| y[0], &mut scratch));
+            black_box(last.first_crossing(|_, y| y[0], &mut scratch));
         }
     });
     assert_eq!(count, 0, "bouncing: {count} allocations");

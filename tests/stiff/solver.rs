@@ -891,7 +891,7 @@ fn touchdowns_and_lift_offs_are_located_between_steps() {
     let mut system = Observed {
         system: Bouncer::FOOT,
         hook: |step: &AcceptedStep<'_>| {
-            if let Some(time) = step.first_crossing(|y| y[0], &mut scratch) {
+            if let Some(time) = step.first_crossing(|_, y| y[0], &mut scratch) {
                 assert!(time > step.t_start && time <= step.t);
                 times.push(time);
             }

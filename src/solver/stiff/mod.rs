@@ -298,9 +298,10 @@ impl<'a> AcceptedStep<'a> {
         }
     }
 
-    /// The first time in `(t_start, t]` at which `g(y(time))`, a scalar
-    /// function of the state on the dense output (a contact gap, a slip
-    /// velocity), has left the sign it has at `t_start`: where it is zero
+    /// The first time in `(t_start, t]` at which `g(time, y(time))`, a
+    /// scalar function of time and the state on the dense output (a contact
+    /// gap to a moving deck, a slip velocity), has left the sign it has at
+    /// `t_start`: where it is zero
     /// or of the other sign. `None` if `g(y_start)` is zero (the crossing
     /// was at the step's start, the previous step's end) or if `g` keeps
     /// its sign at `s = 1/4, 1/2, 3/4, 1` (a double crossing between two of
@@ -316,12 +317,12 @@ impl<'a> AcceptedStep<'a> {
     /// the far side is returned, so `g` has changed sign there.
     pub fn first_crossing(
         &self,
-        mut g: impl FnMut(&[f64]) -> f64,
+        mut g: impl FnMut(f64, &[f64]) -> f64,
         scratch: &mut [f64],
     ) -> Option<f64> {
         let mut at = |time: f64, scratch: &mut [f64]| {
             self.interpolate(time, scratch);
-            g(scratch)
+            g(time, scratch)
         };
         let (mut a, mut ga) = (self.t_start, at(self.t_start, scratch));
         if ga == 0.0 || ga.is_nan() {
