@@ -10,6 +10,7 @@ ctypes structures are imported inside the functions that need them).
 
 from __future__ import annotations
 
+import collections
 import csv
 import dataclasses
 import math
@@ -92,6 +93,8 @@ def communication_points(stop_time: float, step_size: float, start_time: float =
 # ---- the FMU's logger and the error a failed call raises ---------------------------------------
 
 STATUS_NAMES = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
+# Messages a process keeps (FmuLog): far more than one failed call logs.
+LOG_KEPT = 1000
 FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL = 2, 3, 4
 
 
@@ -118,16 +121,22 @@ class FmuLog:
     every instance. So there is one shared log (`FmuLog.shared()`), registered again before
     each instantiation (in case other code registered its own since), and messages are told
     apart by the instance name the FMU passes. `since(mark, instance)` gives an instance's
-    messages logged after `len(log)` was `mark`."""
-
-    _shared: FmuLog | None = None
+    messages logged after `len(log)` was `mark`. Only the last `LOG_KEPT` messages of the
+    process are kept, so a long study's worker does not grow with every warning."""
 
     @classmethod
     def shared(cls) -> FmuLog:
-        if cls._shared is None:
-            cls._shared = cls()
-        cls._shared.register()
-        return cls._shared
+        """The process's log, registered. It is kept on fmpy's logging module, one per process
+        like the proxy it serves: not on this class, which travels by value (ctypes callbacks
+        and all) when the landing study ships this module to its Dask workers."""
+        import fmpy.logging
+
+        log = getattr(fmpy.logging, "_flexgear_shared_log", None)
+        if log is None:
+            log = cls()
+            fmpy.logging._flexgear_shared_log = log
+        log.register()
+        return log
 
     def __init__(self) -> None:
         from fmpy import calloc, free
@@ -138,7 +147,9 @@ class FmuLog:
             fmi2CallbackLoggerTYPE,
         )
 
-        self.messages: list[tuple[str, int, str]] = []
+        # (number, instance name, status, text); `logged` counts every message ever received.
+        self.messages: collections.deque[tuple[int, str, int, str]] = collections.deque(maxlen=LOG_KEPT)
+        self.logged = 0
         self.callbacks = fmi2CallbackFunctions()
         # The thunks live as long as this object: the FMU keeps the struct's pointer.
         self._logger = fmi2CallbackLoggerTYPE(self._log)
@@ -158,13 +169,14 @@ class FmuLog:
 
     def _log(self, _env, instance, status, _category, message) -> None:
         name = (instance or b"").decode("utf-8", "replace")
-        self.messages.append((name, status, (message or b"").decode("utf-8", "replace")))
+        self.messages.append((self.logged, name, status, (message or b"").decode("utf-8", "replace")))
+        self.logged += 1
 
     def __len__(self) -> int:
-        return len(self.messages)
+        return self.logged
 
     def since(self, mark: int, instance: str) -> list[str]:
-        return [text for name, _, text in self.messages[mark:] if name == instance]
+        return [text for number, name, _, text in self.messages if number >= mark and name == instance]
 
 
 # ---- CSV ---------------------------------------------------------------------------------------

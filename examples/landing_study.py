@@ -243,44 +243,9 @@ def design(landings: int, seed: int) -> pd.DataFrame:
 # ---- the master on a worker -----------------------------------------------------------------
 
 
-class FmiCallFailed(Exception):
-    """An FMI function returned fmi2Discard or worse."""
-
-    def __init__(self, model: str, function: str, status: int, time: float | None, messages: list[str]) -> None:
-        self.status = status
-        where = f" at t = {time:.3f} s" if time is not None else ""
-        text = f"{model}: {function}{where} returned fmi2{STATUS_NAMES.get(status, str(status)).capitalize()}"
-        if messages:
-            text += ": " + " | ".join(messages[-MESSAGES_KEPT:])
-        super().__init__(text)
-
-
-class _Log:
-    """The logger of one instance: keeps the messages (fmpy's proxy formats them in C)."""
-
-    def __init__(self) -> None:
-        from fmpy import calloc, free
-        from fmpy.fmi2 import (
-            addLoggerProxy,
-            fmi2CallbackAllocateMemoryTYPE,
-            fmi2CallbackFreeMemoryTYPE,
-            fmi2CallbackFunctions,
-            fmi2CallbackLoggerTYPE,
-        )
-
-        self.messages: list[str] = []
-        self.callbacks = fmi2CallbackFunctions()
-        # The thunks live as long as this object (the FMU keeps the struct's pointer).
-        self._logger = fmi2CallbackLoggerTYPE(self._log)
-        self.callbacks.logger = self._logger
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(ctypes.byref(self.callbacks))
-
-    def _log(self, _env, _instance, status, category, message) -> None:
-        text = (message or b"").decode("utf-8", "replace")
-        self.messages.append(f"[{STATUS_NAMES.get(status, status)}] {text}")
-        del self.messages[:-20]
+# A failed call raises coupling.FmuCallFailed with the FMU's last MESSAGES_KEPT messages from
+# coupling.FmuLog: fmpy keeps one Python logger per process, so every instance of a worker
+# process logs into that one shared log and its messages are told apart by instance name.
 
 
 class _Instance:
@@ -295,7 +260,8 @@ class _Instance:
         self.model = self.description.coSimulation.modelIdentifier
         self.variables = {v.name: v for v in self.description.modelVariables}
         self.slave = None
-        self.log = _Log()
+        self.log = coupling.FmuLog.shared()
+        self.mark = len(self.log)
         self.fresh()
 
     def vr(self, names: Sequence[str]) -> list[int]:
@@ -311,6 +277,7 @@ class _Instance:
         if self.slave is not None:
             with contextlib.suppress(Exception):
                 self.slave.freeInstance()
+        self.log.register()
         self.slave = FMU2Slave(
             guid=self.description.guid,
             unzipDirectory=self.unzipdir,
@@ -343,25 +310,29 @@ class _Instance:
         return function
 
     def call(self, function: str, *args, time: float | None = None):
-        """An fmpy call; fmi2Discard or worse raises FmiCallFailed with the FMU's messages."""
+        """An fmpy call; fmi2Discard or worse raises coupling.FmuCallFailed with the FMU's messages."""
         from fmpy.fmi1 import FMICallException
 
         try:
             return getattr(self.slave, function)(*args)
         except FMICallException as e:
-            raise FmiCallFailed(self.model, e.function if hasattr(e, "function") else function, e.status, time,
-                                self.log.messages) from None
+            raise coupling.FmuCallFailed(self.model, e.function if hasattr(e, "function") else function, e.status, time,
+                                self.messages()) from None
 
     def check(self, function: str, status: int, time: float | None = None) -> None:
         if status >= FMI2_DISCARD:
-            raise FmiCallFailed(self.model, function, status, time, self.log.messages)
+            raise coupling.FmuCallFailed(self.model, function, status, time, self.messages())
+
+    def messages(self) -> list[str]:
+        """This instance's last MESSAGES_KEPT messages since its run started."""
+        return self.log.since(self.mark, self.name)[-MESSAGES_KEPT:]
 
     def start(self, stop_time: float) -> None:
         """fmi2Reset (a fresh instance if that fails), fmi2SetupExperiment, init mode."""
-        self.log.messages.clear()
+        self.mark = len(self.log)
         try:
             self.call("reset")
-        except FmiCallFailed:
+        except coupling.FmuCallFailed:
             self.fresh()
         self.call("setupExperiment", None, 0.0, stop_time)
         self.call("enterInitializationMode")
@@ -468,7 +439,7 @@ class Master:
     # -- the deck ---------------------------------------------------------------------------------
 
     def record_deck(self, sea_state: int, sea_seed: int, time_offset: float) -> None:
-        """Step DeckMotion over the window and fill the gear's inputs (raises FmiCallFailed)."""
+        """Step DeckMotion over the window and fill the gear's inputs (raises coupling.FmuCallFailed)."""
         started = time.thread_time()
         deck = self.deck
         deck.start(self.settings.stop_time)
@@ -604,7 +575,7 @@ class Master:
             self.timing["gear_steps"] += t2 - t1
             self.timing["gear_metrics"] += clock() - t2
             return {"status": "ok", "message": "", **row}
-        except FmiCallFailed as e:
+        except coupling.FmuCallFailed as e:
             self.gear.recover(e.status)
             return failed_run(STATUS_NAMES.get(e.status, str(e.status)), str(e))
 
@@ -613,7 +584,7 @@ class Master:
         base = {column: sample[column] for column in DESIGN_COLUMNS}
         try:
             self.record_deck(sample["sea_state"], sample["sea_seed"], sample["time_offset"])
-        except FmiCallFailed as e:
+        except coupling.FmuCallFailed as e:
             self.deck.recover(e.status)
             outcome = failed_run(STATUS_NAMES.get(e.status, str(e.status)), str(e))
             return [{**base, "active": active, **outcome} for active in (True, False)]

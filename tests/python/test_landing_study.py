@@ -201,7 +201,7 @@ def test_deck_window_depends_on_the_sample_only(deck_dir, deck_only):
 def test_refused_sea_state_is_reported_with_the_fmu_message(deck_dir):
     master = ls.Master(None, deck_dir, ls.Settings())
     try:
-        with pytest.raises(ls.FmiCallFailed) as failure:
+        with pytest.raises(ls.coupling.FmuCallFailed) as failure:
             master.record_deck(9, 1, 0.0)
         assert failure.value.status >= ls.FMI2_DISCARD
         assert "DeckMotion" in str(failure.value) and "seaState" in str(failure.value)
@@ -210,6 +210,30 @@ def test_refused_sea_state_is_reported_with_the_fmu_message(deck_dir):
         assert np.abs(master.gear_values).max() > 0
     finally:
         master.close()
+
+
+@needs_gear
+def test_each_instance_reports_its_own_messages(deck_dir):
+    """fmpy keeps one Python logger per process: with the gear instantiated after the deck (as
+    in every worker), the deck's refusal still carries the deck's message, and the gear's
+    refusal its own."""
+    gear_dir = fresh_extraction(locate_fmu(ls.GEAR_MODEL))
+    master = ls.Master(gear_dir, deck_dir, ls.Settings())
+    try:
+        with pytest.raises(ls.coupling.FmuCallFailed) as deck_failure:
+            master.record_deck(9, 1, 0.0)
+        assert "seaState" in str(deck_failure.value)
+        master.deck.recover(deck_failure.value.status)
+        master.record_deck(5, 1, 0.0)
+        row = master.fly(True, {"sink_rate": 0.5, "lateral_velocity": 0.0, "initial_roll": 0.0},
+                         {"friction.coulomb": 10.0})
+        assert row["status"] != "ok" and "friction" in row["message"], row
+        assert "seaState" not in row["message"]
+    finally:
+        master.close()
+        import shutil
+
+        shutil.rmtree(gear_dir, ignore_errors=True)
 
 
 # ---- result directory ---------------------------------------------------------------------------
