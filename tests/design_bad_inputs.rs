@@ -69,3 +69,56 @@ fn huge_loads_are_refused() {
         ));
     }
 }
+
+/// The whole-gear report refuses a negative weight (the foot loads take its
+/// size, so -5 N used to pass as 5 N) and states the K_t rule without an
+/// upper bound of `f64::MAX` written out in 309 digits.
+#[test]
+fn gear_report_refuses_negative_weight_and_states_the_kt_rule() {
+    use flexgear::design::flexure_hinge::HingeFormula;
+    use flexgear::design::materials::material;
+    use flexgear::design::report::{design_gear, GearDesignInput};
+    let input = GearDesignInput {
+        material: *material("ti13").unwrap(),
+        safety_factor: 1.0,
+        length: 0.2,
+        thickness: 0.002,
+        width: 0.02,
+        links: 2,
+        rigid_offset: 0.2,
+        weight: 50.0,
+        ground_angle: 0.0,
+        hinge_formula: HingeFormula::ParosWeisbordExact,
+        hinge_thickness_ratio: 0.5,
+        hinge_stress_concentration: 1.0,
+        belt: None,
+    };
+    assert!(design_gear(&input).is_ok());
+    let err = design_gear(&GearDesignInput {
+        weight: -5.0,
+        ..input.clone()
+    })
+    .unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "fuselage weight W [N] must be finite and > 0, got -5"
+    );
+    let err = design_gear(&GearDesignInput {
+        hinge_stress_concentration: 0.0,
+        ..input.clone()
+    })
+    .unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "stress concentration K_t [-] must be finite and >= 1, got 0"
+    );
+    let err = design_gear(&GearDesignInput {
+        ground_angle: -0.1,
+        ..input
+    })
+    .unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "ground angle gamma_g [rad] must be finite and >= 0, got -0.1"
+    );
+}

@@ -19,6 +19,16 @@ pub enum DesignError {
         /// The value given.
         value: f64,
     },
+    /// A quantity that must be a finite number at least `min` was not.
+    #[error("{quantity} must be finite and >= {min}, got {value}")]
+    TooSmall {
+        /// Name of the quantity, with its unit.
+        quantity: &'static str,
+        /// The value given.
+        value: f64,
+        /// Smallest value accepted.
+        min: f64,
+    },
     /// A quantity that must be finite (any sign) was NaN or infinite.
     #[error("{quantity} must be finite, got {value}")]
     NotFinite {
@@ -98,6 +108,20 @@ pub fn finite(quantity: &'static str, value: f64) -> DesignResult<f64> {
     }
 }
 
+/// Checks that `value` is finite and at least `min` (a bound with no upper
+/// end: its message states only the lower one).
+pub fn at_least(quantity: &'static str, value: f64, min: f64) -> DesignResult<f64> {
+    if value.is_finite() && value >= min {
+        Ok(value)
+    } else {
+        Err(DesignError::TooSmall {
+            quantity,
+            value,
+            min,
+        })
+    }
+}
+
 /// Checks that `value` lies in `[min, max]` (NaN is rejected).
 pub fn in_range(quantity: &'static str, value: f64, min: f64, max: f64) -> DesignResult<f64> {
     if (min..=max).contains(&value) {
@@ -127,5 +151,9 @@ mod tests {
         assert_eq!(message, "t/R must lie in [0.2, 0.8], got 0.9");
         assert!(in_range("t/R", f64::NAN, 0.2, 0.8).is_err());
         assert!(finite("angle", f64::INFINITY).is_err());
+        let message = at_least("K_t [-]", 0.0, 1.0).unwrap_err().to_string();
+        assert_eq!(message, "K_t [-] must be finite and >= 1, got 0");
+        assert!(at_least("K_t [-]", f64::INFINITY, 1.0).is_err());
+        assert_eq!(at_least("K_t [-]", 1.0, 1.0), Ok(1.0));
     }
 }

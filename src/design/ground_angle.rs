@@ -23,7 +23,7 @@
 
 use serde::Serialize;
 
-use super::error::{finite, positive, DesignError, DesignResult};
+use super::error::{at_least, finite, positive, DesignError, DesignResult};
 use super::prb1r::Prb1R;
 
 /// Where one leg's foot sits relative to the root of its flexible link.
@@ -107,7 +107,9 @@ const BISECTION_STEPS: usize = 60;
 
 /// The smallest tip slope that tilts the gear by `ground_angle`, by bisection
 /// on `[0, min(θ₀,max, θ₀*)]` where the ground angle grows with `θ₀`. Errors
-/// when the angle exceeds what the link reaches.
+/// when the angle is negative (the gear is mirror-symmetric: a slope falling
+/// the other way is the same case with the legs swapped, so it is asked for
+/// by its size) or exceeds what the link reaches.
 pub fn tip_slope_for_ground_angle(
     length: f64,
     rigid_offset: f64,
@@ -115,9 +117,9 @@ pub fn tip_slope_for_ground_angle(
     ground_angle: f64,
     prb: &Prb1R,
 ) -> DesignResult<f64> {
-    let ground_angle = finite("ground angle gamma_g [rad]", ground_angle)?;
+    let ground_angle = at_least("ground angle gamma_g [rad]", ground_angle, 0.0)?;
     let steepest = steepest_gear_pose(length, max_tip_slope, rigid_offset, prb)?;
-    if !(0.0..=steepest.ground_angle).contains(&ground_angle) {
+    if ground_angle > steepest.ground_angle {
         return Err(DesignError::Unreachable {
             quantity: "ground angle gamma_g [rad]",
             value: ground_angle,
@@ -167,6 +169,12 @@ mod tests {
         assert!((slope - 0.9).abs() < BISECTION_TOL * 100.0, "{slope}");
         let err = tip_slope_for_ground_angle(0.2, 0.2, 1.0, 1.0, &END_MOMENT).unwrap_err();
         assert!(matches!(err, DesignError::Unreachable { .. }), "{err}");
+        // A negative angle breaks the sign rule, not the reachable maximum.
+        let err = tip_slope_for_ground_angle(0.2, 0.2, 1.0, -0.1, &END_MOMENT).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "ground angle gamma_g [rad] must be finite and >= 0, got -0.1"
+        );
     }
 
     /// The closed-form θ₀* is a maximum of the ground angle: a little less or

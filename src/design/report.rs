@@ -10,9 +10,11 @@
 use serde::Serialize;
 
 use super::belt::BeltDrive;
-use super::error::{finite, positive, DesignResult};
+use super::error::{positive, DesignResult};
 use super::flexure_hinge::{HingeFormula, HingeStiffnessModel};
-use super::ground_angle::{steepest_gear_pose, symmetric_gear_pose, tip_slope_for_ground_angle};
+use super::ground_angle::{
+    steepest_gear_pose, symmetric_gear_pose, tip_slope_for_ground_angle, GearPose,
+};
 use super::loads::{foot_loads, LinkSection};
 use super::materials::Material;
 use super::prb1r::END_MOMENT;
@@ -103,17 +105,62 @@ pub struct GearDesignReport {
     pub hinges: [SizedHinge; 3],
 }
 
+/// The limits of a gear that do not depend on the operating point: what the
+/// link's stress budget allows (Eq. 23) and the steepest pose it reaches
+/// (Eq. 27-28). [`design_gear`] starts from them; a front end checks an
+/// operating ground angle against [`GearLimits::max_ground_angle`] before
+/// asking for the loads there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GearLimits {
+    /// Allowable stress `σ_y/S.F.` \[Pa\].
+    pub allowable_stress: f64,
+    /// Maximum tip slope `θ₀,max` \[rad\].
+    pub max_tip_slope: f64,
+    /// Limit moment per link `M_max` [N m].
+    pub max_link_moment: f64,
+    /// The steepest pose: at `min(θ₀,max, θ₀*)`.
+    pub steepest: GearPose,
+}
+
+impl GearLimits {
+    /// Maximum ground angle \[rad\].
+    pub fn max_ground_angle(&self) -> f64 {
+        self.steepest.ground_angle
+    }
+}
+
+/// The limits of the gear `input` describes (its weight and operating ground
+/// angle are not read).
+pub fn gear_limits(input: &GearDesignInput) -> DesignResult<GearLimits> {
+    let material = &input.material;
+    let allowable = allowable_stress(material.yield_strength, input.safety_factor)?;
+    let max_tip_slope = stress_limited_tip_slope(
+        input.length,
+        input.thickness,
+        allowable,
+        material.youngs_modulus,
+    )?;
+    Ok(GearLimits {
+        allowable_stress: allowable,
+        max_tip_slope,
+        max_link_moment: stress_limited_moment(input.width, input.thickness, allowable)?,
+        steepest: steepest_gear_pose(input.length, max_tip_slope, input.rigid_offset, &END_MOMENT)?,
+    })
+}
+
 /// Computes the design report.
 pub fn design_gear(input: &GearDesignInput) -> DesignResult<GearDesignReport> {
     let material = &input.material;
     let e = material.youngs_modulus;
-    let allowable = allowable_stress(material.yield_strength, input.safety_factor)?;
-    let max_tip_slope = stress_limited_tip_slope(input.length, input.thickness, allowable, e)?;
-    let max_link_moment = stress_limited_moment(input.width, input.thickness, allowable)?;
+    let GearLimits {
+        allowable_stress: allowable,
+        max_tip_slope,
+        max_link_moment,
+        steepest: max_pose,
+    } = gear_limits(input)?;
     positive("flexible links per leg n [-]", f64::from(input.links))?;
-    finite("fuselage weight W [N]", input.weight)?;
-    let max_pose =
-        steepest_gear_pose(input.length, max_tip_slope, input.rigid_offset, &END_MOMENT)?;
+    // The foot loads take |W|: a negative weight would pass as its size.
+    positive("fuselage weight W [N]", input.weight)?;
     let tip_slope = tip_slope_for_ground_angle(
         input.length,
         input.rigid_offset,

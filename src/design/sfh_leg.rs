@@ -25,7 +25,7 @@
 
 use serde::Serialize;
 
-use super::error::{in_range, positive, DesignResult};
+use super::error::{at_least, in_range, positive, DesignResult};
 use super::flexure_hinge::{size_hinge, CircularHinge, HingeStiffnessModel};
 use super::prb3r::Prb3R;
 use super::tip::TipLoad;
@@ -33,6 +33,11 @@ use super::tip_slope::second_moment_of_area;
 
 /// The paper's design range of `t/R` (Kabganian & Hashemi 2024, §4.7).
 pub const DESIGN_THICKNESS_RATIO_RANGE: (f64, f64) = (0.2, 0.8);
+
+/// Smallest notch stress-concentration factor: `K_t` is the peak stress over
+/// the nominal `6 M/(w t²)`, and a notch never lowers the peak below the
+/// nominal (Peterson's charts start at 1).
+pub const MIN_STRESS_CONCENTRATION: f64 = 1.0;
 
 /// What a 3SFH leg must do.
 pub struct SfhLegSpec<'a> {
@@ -86,11 +91,10 @@ pub fn size_three_hinge_leg(spec: &SfhLegSpec) -> DesignResult<[SizedHinge; 3]> 
     let e = positive("Young's modulus E [Pa]", spec.youngs_modulus)?;
     let allowable = positive("allowable stress sigma_allow [Pa]", spec.allowable_stress)?;
     let length = positive("link length l [m]", spec.length)?;
-    in_range(
+    at_least(
         "stress concentration K_t [-]",
         spec.stress_concentration,
-        1.0,
-        f64::MAX,
+        MIN_STRESS_CONCENTRATION,
     )?;
     let bending_stiffness = e * second_moment_of_area(spec.width, spec.link_thickness)?;
     let solution = spec.prb.solve(&spec.design_load)?;
