@@ -6,13 +6,18 @@ use std::time::{Duration, Instant};
 
 use fmi2_describe::model_description::format_real;
 
-use crate::importer::{Fmu, VariableType};
+use crate::importer::{DisplayUnit, Fmu, VariableType};
+use crate::labels::column_header;
 use crate::registry::{Measure, Summary};
 
 /// Samples of some real outputs at the communication points.
 #[derive(Debug, PartialEq)]
 pub struct Recording {
+    /// The FMU's variable names, in column order.
     pub names: Vec<String>,
+    /// The FMU's `unit` of each variable (as in `modelDescription.xml`;
+    /// empty when it declares none); the values are in these units.
+    pub units: Vec<String>,
     pub time: Vec<f64>,
     /// `values[k][i]`: variable `names[i]` at `time[k]`.
     pub values: Vec<Vec<f64>>,
@@ -21,9 +26,13 @@ pub struct Recording {
 /// The run's recording and how long it took.
 pub struct Run {
     pub recording: Recording,
+    /// The FMU's display units, for the plot.
+    pub display_units: Vec<DisplayUnit>,
     /// Unpack, load, instantiate, initialize, all steps, free.
     pub wall_time: Duration,
     pub steps: usize,
+    /// The schedule it ran.
+    pub schedule: Schedule,
 }
 
 /// How far `(stop - start) / step` may be from an integer: the default
@@ -55,6 +64,11 @@ impl Schedule {
 
     pub fn steps(&self) -> usize {
         self.points_count - 1
+    }
+
+    /// The communication step size.
+    pub fn step_size(&self) -> f64 {
+        self.step
     }
 }
 
@@ -96,20 +110,25 @@ pub fn run_default_experiment(fmu: &Path, variables: &[&str]) -> Result<Run, Str
         experiment.tolerance,
     )
     .map_err(|e| context(&e))?;
-    let vrs = variables
+    let recorded = variables
         .iter()
         .map(|name| match description.variable(name) {
-            Some(v) if v.kind == VariableType::Real => Ok(v.value_reference),
+            Some(v) if v.kind == VariableType::Real => Ok(v),
             Some(_) => Err(context(&format!("variable `{name}` is not a Real"))),
             None => Err(context(&format!(
                 "no variable `{name}` in modelDescription.xml"
             ))),
         })
         .collect::<Result<Vec<_>, _>>()?;
+    let vrs: Vec<_> = recorded.iter().map(|v| v.value_reference).collect();
 
     let mut instance = imported.instantiate("build-fmu")?;
     let mut recording = Recording {
         names: variables.iter().map(|s| s.to_string()).collect(),
+        units: recorded
+            .iter()
+            .map(|v| v.unit.clone().unwrap_or_default())
+            .collect(),
         time: Vec::with_capacity(schedule.points_count),
         values: Vec::with_capacity(schedule.points_count),
     };
@@ -137,8 +156,10 @@ pub fn run_default_experiment(fmu: &Path, variables: &[&str]) -> Result<Run, Str
     drop(instance);
     Ok(Run {
         recording,
+        display_units: description.display_units.clone(),
         wall_time: started.elapsed(),
         steps: schedule.steps(),
+        schedule,
     })
 }
 
@@ -161,12 +182,14 @@ fn step_count(start: f64, stop: f64, step: f64) -> Result<usize, String> {
 }
 
 impl Recording {
-    /// The CSV: a `time` column, then one per variable, shortest round-trip numbers.
+    /// The CSV: a `time [s]` column, then one per variable headed
+    /// [`column_header`]`(name, unit)`, values in the FMU's units as
+    /// shortest round-trip numbers.
     pub fn to_csv(&self) -> String {
-        let mut csv = String::from("time");
-        for name in &self.names {
+        let mut csv = column_header("time", "s");
+        for (name, unit) in self.names.iter().zip(&self.units) {
             csv.push(',');
-            csv.push_str(name);
+            csv.push_str(&column_header(name, unit));
         }
         csv.push('\n');
         for (t, row) in self.time.iter().zip(&self.values) {
@@ -178,6 +201,12 @@ impl Recording {
             csv.push('\n');
         }
         csv
+    }
+
+    /// The FMU unit of variable `name` (empty if it declares none), if recorded.
+    pub fn unit(&self, name: &str) -> Option<&str> {
+        let i = self.names.iter().position(|n| n == name)?;
+        self.units.get(i).map(String::as_str)
     }
 
     /// The samples of variable `name`, if recorded.
@@ -239,6 +268,7 @@ mod tests {
     fn recording() -> Recording {
         Recording {
             names: vec!["a".into(), "b".into()],
+            units: vec!["rad".into(), String::new()],
             time: vec![0.0, 0.5, 1.0, 1.5],
             values: vec![
                 vec![9.0, 0.0],
@@ -253,7 +283,7 @@ mod tests {
     fn csv_has_a_header_and_one_row_per_sample() {
         assert_eq!(
             recording().to_csv(),
-            "time,a,b\n0,9,0\n0.5,-7,0.1\n1,2,-3\n1.5,1e-8,0.2\n"
+            "time [s],a [rad],b\n0,9,0\n0.5,-7,0.1\n1,2,-3\n1.5,1e-8,0.2\n"
         );
     }
 

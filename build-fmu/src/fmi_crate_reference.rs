@@ -46,6 +46,9 @@ pub fn run_default_experiment(fmu: &Path, variables: &[&str]) -> Recording {
     instance.exit_initialization_mode().unwrap();
     let mut recording = Recording {
         names: variables.iter().map(|s| s.to_string()).collect(),
+        // fmi-schema, under the fmi crate too, does not read `unit`: the
+        // cross-check is of the numbers.
+        units: Vec::new(),
         time: Vec::new(),
         values: Vec::new(),
     };

@@ -41,6 +41,19 @@ pub struct ScalarVariable {
     pub name: String,
     pub value_reference: fmi2ValueReference,
     pub kind: VariableType,
+    /// The `unit` attribute of its `<Real>` (FMI 2.0.4 §2.2.7), if any.
+    pub unit: Option<String>,
+}
+
+/// A `DisplayUnit` of a `Unit` (FMI 2.0.4 §2.2.2): a value in `unit` shows
+/// as `factor · value + offset` in `name`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DisplayUnit {
+    /// The `Unit` it belongs to.
+    pub unit: String,
+    pub name: String,
+    pub factor: f64,
+    pub offset: f64,
 }
 
 /// `DefaultExperiment` (FMI 2.0.4 §2.2.5); absent attributes are `None`.
@@ -60,11 +73,68 @@ pub struct ModelDescription {
     pub model_identifier: String,
     pub default_experiment: Option<DefaultExperiment>,
     pub variables: Vec<ScalarVariable>,
+    /// Every `DisplayUnit` of the `UnitDefinitions`.
+    pub display_units: Vec<DisplayUnit>,
 }
 
 impl ModelDescription {
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
         self.variables.iter().find(|v| v.name == name)
+    }
+}
+
+/// The attributes fmi-schema 0.8 does not read (its `Real` has no `unit`,
+/// though the XSD's `RealAttributes` do): each Real variable's `unit`, by
+/// variable name, and the `DisplayUnit`s of `UnitDefinitions`.
+fn units_of(xml: &str) -> Result<(Vec<(String, String)>, Vec<DisplayUnit>), String> {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let (mut variable_units, mut display_units) = (Vec::new(), Vec::new());
+    let (mut variable, mut unit): (Option<String>, Option<String>) = (None, None);
+    loop {
+        let tag = match reader.read_event() {
+            Ok(Event::Start(tag)) | Ok(Event::Empty(tag)) => tag,
+            Ok(Event::Eof) => return Ok((variable_units, display_units)),
+            Ok(_) => continue,
+            Err(e) => return Err(format!("not a valid FMI 2.0 model description: {e}")),
+        };
+        let attribute = |key: &str| -> Option<String> {
+            tag.attributes()
+                .flatten()
+                .find(|a| a.key.as_ref() == key.as_bytes())
+                .and_then(|a| {
+                    a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                        .ok()
+                        .map(|v| v.into_owned())
+                })
+        };
+        let number = |key: &str, default: f64| -> Result<f64, String> {
+            attribute(key).map_or(Ok(default), |text| {
+                text.parse().map_err(|_| {
+                    format!("not a valid FMI 2.0 model description: DisplayUnit {key}={text:?}")
+                })
+            })
+        };
+        match tag.name().as_ref() {
+            b"ScalarVariable" => variable = attribute("name"),
+            b"Real" => {
+                if let (Some(name), Some(u)) = (&variable, attribute("unit")) {
+                    variable_units.push((name.clone(), u));
+                }
+            }
+            b"Unit" => unit = attribute("name"),
+            b"DisplayUnit" => {
+                if let (Some(unit), Some(name)) = (&unit, attribute("name")) {
+                    display_units.push(DisplayUnit {
+                        unit: unit.clone(),
+                        name,
+                        factor: number("factor", 1.0)?,
+                        offset: number("offset", 0.0)?,
+                    });
+                }
+            }
+            _ => {}
+        }
     }
 }
 
@@ -78,6 +148,13 @@ pub fn parse_model_description(xml: &str) -> Result<ModelDescription, String> {
         .as_ref()
         .map(|cs| cs.model_identifier.clone())
         .ok_or("no <CoSimulation modelIdentifier=...>: not a Co-Simulation FMU")?;
+    let (variable_units, display_units) = units_of(xml)?;
+    let unit_of = |name: &str| {
+        variable_units
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, u)| u.clone())
+    };
     let variables = parsed
         .model_variables
         .variables
@@ -85,6 +162,7 @@ pub fn parse_model_description(xml: &str) -> Result<ModelDescription, String> {
         .map(|v| ScalarVariable {
             name: v.name.clone(),
             value_reference: v.value_reference,
+            unit: unit_of(&v.name),
             kind: match v.elem {
                 ScalarVariableElement::Real(_) => VariableType::Real,
                 ScalarVariableElement::Integer(_) => VariableType::Integer,
@@ -104,6 +182,7 @@ pub fn parse_model_description(xml: &str) -> Result<ModelDescription, String> {
             tolerance: e.tolerance,
         }),
         variables,
+        display_units,
     })
 }
 
@@ -446,10 +525,10 @@ mod tests {
     const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="m" guid="{abc}">
   <CoSimulation modelIdentifier="Model" canHandleVariableCommunicationStepSize="true"/>
-  <UnitDefinitions><Unit name="Real"/></UnitDefinitions>
+  <UnitDefinitions><Unit name="Real"/><Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit></UnitDefinitions>
   <DefaultExperiment startTime="0.5" stopTime="2" stepSize="1e-3"/>
   <ModelVariables>
-    <ScalarVariable name="x &amp; y" valueReference="7" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="x &amp; y" valueReference="7" causality="output"><Real unit="rad" displayUnit="deg"/></ScalarVariable>
     <ScalarVariable name="n" valueReference="1"><Integer start="3"/></ScalarVariable>
     <ScalarVariable name="b" valueReference="2"><Boolean/></ScalarVariable>
     <ScalarVariable name="s" valueReference="3"><String start="a"/></ScalarVariable>
@@ -489,6 +568,17 @@ mod tests {
         );
         assert_eq!(d.variable("n").map(|v| v.value_reference), Some(1));
         assert_eq!(d.variable("m"), None);
+        assert_eq!(d.variable("x & y").unwrap().unit.as_deref(), Some("rad"));
+        assert_eq!(d.variable("n").unwrap().unit, None);
+        assert_eq!(
+            d.display_units,
+            [DisplayUnit {
+                unit: "rad".into(),
+                name: "deg".into(),
+                factor: 57.29577951308232,
+                offset: 0.0
+            }]
+        );
     }
 
     #[test]

@@ -21,6 +21,7 @@ mod experiment;
 mod fmi_crate_reference;
 mod fmu_log;
 mod importer;
+mod labels;
 mod package;
 mod plot;
 mod registry;
@@ -200,8 +201,14 @@ fn smoke_run(id: &str, fmu: &Path, plan: &ExperimentPlan, out_dir: &Path) -> Res
     let csv_path = out_dir.join(format!("{id}-default.csv"));
     write_file(&csv_path, run.recording.to_csv().as_bytes())?;
     let svg_path = out_dir.join(format!("{id}-default.svg"));
-    let title = format!("{id}: default experiment");
-    let svg = plot::plot_svg(&title, &run.recording, plan.panels, plan.plot_until)?;
+    let title = plot_title(id, plan, &run.schedule);
+    let svg = plot::plot_svg(
+        &title,
+        &run.recording,
+        &run.display_units,
+        plan.panels,
+        plan.plot_until,
+    )?;
     write_file(&svg_path, svg.as_bytes())?;
     println!("wrote {}", csv_path.display());
     println!("wrote {}", svg_path.display());
@@ -218,6 +225,18 @@ fn smoke_run(id: &str, fmu: &Path, plan: &ExperimentPlan, out_dir: &Path) -> Res
         run.wall_time.as_secs_f64()
     );
     Ok(())
+}
+
+/// What ran, for the plot: the FMU, its default experiment's span and step
+/// and what the experiment is.
+fn plot_title(id: &str, plan: &ExperimentPlan, schedule: &experiment::Schedule) -> String {
+    format!(
+        "{id}.fmu default experiment ({}–{} s, step {} s): {}",
+        schedule.start,
+        schedule.stop,
+        schedule.step_size(),
+        plan.what
+    )
 }
 
 fn write_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
@@ -268,6 +287,32 @@ mod tests {
                     "{}: `{name}` not recorded",
                     fmu.id
                 );
+            }
+            // Every CSV column gets a unit from the FMU's own table.
+            for name in plan.recorded {
+                let unit = description.variable(name).and_then(|v| v.unit.as_deref());
+                assert!(
+                    unit.is_some_and(|u| !u.is_empty()),
+                    "{}: `{name}` declares no unit for its CSV column",
+                    fmu.id
+                );
+            }
+            // Every panel's series convert to its unit by the FMU's factors.
+            for panel in plan.panels {
+                for name in panel.series {
+                    let unit = description.variable(name).and_then(|v| v.unit.as_deref());
+                    let unit = unit.unwrap_or("");
+                    assert!(
+                        unit == panel.unit
+                            || description
+                                .display_units
+                                .iter()
+                                .any(|d| d.unit == unit && d.name == panel.unit),
+                        "{}: `{name}` in `{unit}` cannot be drawn in `{}`",
+                        fmu.id,
+                        panel.unit
+                    );
+                }
             }
         }
     }
@@ -333,6 +378,11 @@ mod tests {
 
         let plan = fmu.experiment.unwrap();
         let run = experiment::run_default_experiment(&path, plan.recorded).unwrap();
+        // The CSV's columns: the FMU's variable names with the FMU's units.
+        assert_eq!(
+            run.recording.to_csv().lines().next(),
+            Some("time [s],x [1],der(x) [1/s]")
+        );
         assert_eq!(run.steps, 20_000);
         assert_eq!(run.recording.time.last(), Some(&20.0));
         let (x, der_x) = (
@@ -361,7 +411,13 @@ mod tests {
         let theirs = fmi_crate_reference::run_default_experiment(&path, recorded);
         assert_eq!(ours.recording.names, recorded);
         assert_eq!(ours.recording.time.len(), ours.steps + 1);
-        assert_eq!(ours.recording, theirs);
+        assert_eq!(
+            ours.recording,
+            experiment::Recording {
+                units: ours.recording.units.clone(),
+                ..theirs
+            }
+        );
     }
 
     /// A call the FMI 2.0 state machine forbids (§4.2.4: no `fmi2DoStep`

@@ -24,6 +24,8 @@ pub struct FmuSource {
 
 /// What the smoke run of the default experiment records, plots and reports.
 pub struct ExperimentPlan {
+    /// What the default experiment is, for the plot's title.
+    pub what: &'static str,
     /// Real variables recorded after `time`, in CSV column order.
     pub recorded: &'static [&'static str],
     /// The stacked panels of the plot, top to bottom.
@@ -34,11 +36,20 @@ pub struct ExperimentPlan {
     pub plot_until: Option<f64>,
 }
 
-/// One panel of the plot: a few recorded variables over time.
+/// One panel of the plot: a few recorded variables over time, drawn in one
+/// unit.
 pub struct Panel {
     pub title: &'static str,
-    pub y_label: &'static str,
+    /// What the y axis shows, without the unit (`roll angle`).
+    pub quantity: &'static str,
+    /// The unit the series are drawn in: the FMU unit of every series, or a
+    /// `DisplayUnit` of it in the FMU's `UnitDefinitions` (`deg` for `rad`,
+    /// `mm` for `m`), which gives the conversion. `1` is a pure number.
+    pub unit: &'static str,
     pub series: &'static [&'static str],
+    /// Smallest span of the y axis, in `unit` (0: the data's): so a
+    /// quantity that stays at rounding noise about a constant is drawn flat.
+    pub min_span: f64,
 }
 
 /// A figure printed after the run: `measure` over `variables` for
@@ -51,17 +62,25 @@ pub struct Summary {
 }
 
 impl Panel {
-    /// The panel `title` of `series`, in `y_label`.
+    /// The panel `title` of `series`: `quantity` in `unit`.
     const fn new(
         title: &'static str,
-        y_label: &'static str,
+        quantity: &'static str,
+        unit: &'static str,
         series: &'static [&'static str],
     ) -> Panel {
         Panel {
             title,
-            y_label,
+            quantity,
+            unit,
             series,
+            min_span: 0.0,
         }
+    }
+
+    /// The same with a y axis spanning at least `min_span`.
+    const fn spanning_at_least(self, min_span: f64) -> Panel {
+        Panel { min_span, ..self }
     }
 }
 
@@ -100,15 +119,16 @@ use Measure::{Max, MaxAbs, Min};
 /// error, tip deflections and stress ratios of both legs.
 #[rustfmt::skip]
 pub const FLEXGEAR_EXPERIMENT: ExperimentPlan = ExperimentPlan {
+    what: "roll tracking of a sinusoid, legs released deflected",
     recorded: &[
         "fuselage.roll", "fuselage.rollRate", "reference.roll", "control.error", "control.torque",
         "legR.tipDeflection", "legL.tipDeflection", "legR.stressRatio", "legL.stressRatio",
     ],
     panels: &[
-        Panel::new("Roll", "rad", &["fuselage.roll", "reference.roll"]),
-        Panel::new("Tracking error", "rad", &["control.error"]),
-        Panel::new("Tip deflection", "m", &["legR.tipDeflection", "legL.tipDeflection"]),
-        Panel::new("Stress ratio", "1", &["legR.stressRatio", "legL.stressRatio"]),
+        Panel::new("Roll of the fuselage and its reference (counter-clockwise positive)", "roll angle", "deg", &["fuselage.roll", "reference.roll"]),
+        Panel::new("Tracking error: fuselage roll minus reference", "tracking error", "deg", &["control.error"]),
+        Panel::new("Tip deflection along each leg's normal", "tip deflection", "mm", &["legR.tipDeflection", "legL.tipDeflection"]),
+        Panel::new("Root stress over the allowable stress (1 = yield)", "stress ratio σ/σ_allow", "1", &["legR.stressRatio", "legL.stressRatio"]),
     ],
     summaries: &[
         Summary::new("maximum |tracking error| after the first second [rad]", MaxAbs, &["control.error"]).after(1.0),
@@ -120,8 +140,12 @@ pub const FLEXGEAR_EXPERIMENT: ExperimentPlan = ExperimentPlan {
 /// The Baseline smoke run: the exact decay of `x` from `x0`.
 #[rustfmt::skip]
 const BASELINE_EXPERIMENT: ExperimentPlan = ExperimentPlan {
+    what: "exact decay of x from x0 = 1 at rate k = 1",
     recorded: &["x", "der(x)"],
-    panels: &[Panel::new("State and derivative", "1, 1/s", &["x", "der(x)"])],
+    panels: &[
+        Panel::new("State x", "x", "1", &["x"]),
+        Panel::new("Its derivative der(x) = -k x + u", "der(x)", "1/s", &["der(x)"]),
+    ],
     summaries: &[Summary::new("maximum |der(x)| [1/s]", MaxAbs, &["der(x)"])],
     plot_until: None,
 };
@@ -130,11 +154,12 @@ const BASELINE_EXPERIMENT: ExperimentPlan = ExperimentPlan {
 /// helideck.
 #[rustfmt::skip]
 const DECK_MOTION_EXPERIMENT: ExperimentPlan = ExperimentPlan {
+    what: "ten minutes of the default sea state at the helideck",
     recorded: &["roll", "rollRate", "pitch", "heave", "heaveRate", "sway"],
     panels: &[
-        Panel::new("Roll (> 0 starboard down) and pitch (> 0 bow up)", "rad", &["roll", "pitch"]),
-        Panel::new("Landing-spot heave (> 0 down)", "m", &["heave"]),
-        Panel::new("Landing-spot vertical velocity", "m/s", &["heaveRate"]),
+        Panel::new("Roll (> 0 starboard down) and pitch (> 0 bow up)", "angle", "deg", &["roll", "pitch"]),
+        Panel::new("Landing-spot heave (> 0 down)", "heave", "m", &["heave"]),
+        Panel::new("Landing-spot vertical velocity (> 0 down)", "heave rate", "m/s", &["heaveRate"]),
     ],
     summaries: &[
         Summary::new("maximum |roll| [rad]", MaxAbs, &["roll"]),
@@ -147,6 +172,7 @@ const DECK_MOTION_EXPERIMENT: ExperimentPlan = ExperimentPlan {
 /// deck (heights, roll, foot forces, stress ratios, slide).
 #[rustfmt::skip]
 const FLEXGEAR_LANDING_EXPERIMENT: ExperimentPlan = ExperimentPlan {
+    what: "touchdown on a still deck (first second)",
     recorded: &[
         "fuselage.y", "fuselage.deckClearance", "footR.position.y", "footL.position.y",
         "fuselage.roll", "fuselage.rollRelativeToDeck", "footR.normalForce", "footL.normalForce",
@@ -154,11 +180,12 @@ const FLEXGEAR_LANDING_EXPERIMENT: ExperimentPlan = ExperimentPlan {
         "control.torque",
     ],
     panels: &[
-        Panel::new("Heights: fuselage centre, its clearance above the deck, feet", "m", &["fuselage.y", "fuselage.deckClearance", "footR.position.y", "footL.position.y"]),
-        Panel::new("Roll: inertial and relative to the deck", "rad", &["fuselage.roll", "fuselage.rollRelativeToDeck"]),
-        Panel::new("Normal force on each foot", "N", &["footR.normalForce", "footL.normalForce"]),
-        Panel::new("Stress ratio of each leg (1 = yield)", "1", &["legR.stressRatio", "legL.stressRatio"]),
-        Panel::new("Slide of the gear and spread of the feet along the deck (largest so far)", "m", &["landing.maxSlide", "landing.maxSpread"]),
+        Panel::new("Heights: fuselage centre, its clearance above the deck, feet", "height", "mm", &["fuselage.y", "fuselage.deckClearance", "footR.position.y", "footL.position.y"]),
+        // The default touchdown is symmetric: its roll is rounding noise.
+        Panel::new("Roll: inertial and relative to the deck", "roll angle", "deg", &["fuselage.roll", "fuselage.rollRelativeToDeck"]).spanning_at_least(1.0),
+        Panel::new("Normal force on each foot", "normal force", "N", &["footR.normalForce", "footL.normalForce"]),
+        Panel::new("Root stress of each leg over the allowable stress (1 = yield)", "stress ratio σ/σ_allow", "1", &["legR.stressRatio", "legL.stressRatio"]),
+        Panel::new("Slide of the gear and spread of the feet along the deck (largest so far)", "distance", "mm", &["landing.maxSlide", "landing.maxSpread"]),
     ],
     summaries: &[
         Summary::new("lowest fuselage clearance above the deck [m]", Min, &["fuselage.deckClearance"]),
