@@ -28,6 +28,12 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
 
+// Tick labels shared with build-fmu's plots: the decimals of the step, never `-0`.
+#[path = "../build-fmu/src/labels.rs"]
+#[allow(dead_code)]
+mod labels;
+use labels::{tick_label, MAX_TICKS};
+
 type PlotResult = Result<(), Box<dyn Error>>;
 type Plot = fn(&Path) -> PlotResult;
 
@@ -37,6 +43,29 @@ struct Curve {
     tips: Vec<TipPose>,
     color: RGBColor,
     width: u32,
+    /// Markers for curves drawn over another (the PRB models over the
+    /// elastica they approximate), so both stay visible.
+    marker: Option<Marker>,
+}
+
+#[derive(Clone, Copy)]
+enum Marker {
+    Triangle,
+    Circle,
+}
+
+impl Marker {
+    /// Which of `count` samples carry this marker: [`MARKERS`] of them,
+    /// evenly spaced, each marker kind shifted by half a spacing so two
+    /// marked curves do not put their markers on the same load.
+    fn indices(self, count: usize) -> impl Iterator<Item = usize> {
+        let spacing = count as f64 / MARKERS as f64;
+        let shift = match self {
+            Marker::Triangle => 0.25,
+            Marker::Circle => 0.75,
+        };
+        (0..MARKERS).map(move |k| ((k as f64 + shift) * spacing) as usize)
+    }
 }
 type Chart<'a, 'b> =
     ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
@@ -51,6 +80,12 @@ const COLORS: [RGBColor; 4] = [
 ];
 /// Link length of the slenderness sweeps [m]; the results depend on l/t only.
 const LENGTH: f64 = 0.2;
+/// Space right of the plotting area: the last x tick label is centred on the
+/// axis end, and half of a five-character label at 16 px is about 20 px.
+const RIGHT_MARGIN: u32 = 35;
+/// Markers per marked curve: enough to tell overlapping curves apart, few
+/// enough not to hide the curve under them.
+const MARKERS: usize = 12;
 
 fn register_sans_serif() -> PlotResult {
     let path = std::env::var("FLEXGEAR_FONT").unwrap_or_else(|_| DEFAULT_FONT.to_owned());
@@ -80,18 +115,26 @@ fn chart<'a, 'b>(
     labels: (&str, &str),
 ) -> Result<Chart<'a, 'b>, Box<dyn Error>> {
     root.fill(&WHITE)?;
+    let (x_span, y_span) = (x.end - x.start, y.end - y.start);
     let mut chart = ChartBuilder::on(root)
         .caption(title, ("sans-serif", 24))
         .margin(15)
+        .margin_right(RIGHT_MARGIN)
         .x_label_area_size(50)
-        .y_label_area_size(65)
+        .y_label_area_size(70)
         .build_cartesian_2d(x, y)?;
     chart
         .configure_mesh()
+        .x_labels(MAX_TICKS)
+        .y_labels(MAX_TICKS)
+        .x_label_formatter(&|v| tick_label(*v, x_span))
+        .y_label_formatter(&|v| tick_label(*v, y_span))
         .x_desc(labels.0)
         .y_desc(labels.1)
         .label_style(("sans-serif", 16))
         .axis_desc_style(("sans-serif", 18))
+        .bold_line_style(BLACK.mix(0.2))
+        .light_line_style(BLACK.mix(0.06))
         .draw()?;
     Ok(chart)
 }
@@ -124,6 +167,30 @@ fn draw_line<'a, 'b: 'a>(
     Ok(())
 }
 
+/// The legend entry of a line with its `marker`: a line sample (short for
+/// a dashed line, like one dash), with the marker on it.
+fn with_marker_legend<'a, 'b: 'a>(
+    series: &mut plotters::chart::SeriesAnno<'a, BitMapBackend<'b>>,
+    marker: Option<Marker>,
+    style: ShapeStyle,
+    dashed: bool,
+) {
+    let length = if dashed { 8 } else { 20 };
+    match marker {
+        None => series.legend(move |(x, y)| PathElement::new(vec![(x, y), (x + length, y)], style)),
+        Some(Marker::Triangle) => series.legend(move |(x, y)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (length, 0)], style)
+                + TriangleMarker::new((14, 0), 6, style.color.filled())
+        }),
+        Some(Marker::Circle) => series.legend(move |(x, y)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (length, 0)], style)
+                + Circle::new((14, 0), 5, style.color.stroke_width(2))
+        }),
+    };
+}
+
 /// Marks the paper's published values.
 fn draw_paper_points<'a, 'b: 'a>(
     chart: &mut Chart<'a, 'b>,
@@ -137,15 +204,19 @@ fn draw_paper_points<'a, 'b: 'a>(
     Ok(())
 }
 
-/// Paper Fig. 22a: θ₀,max = 2 (l/t) σ_y/E, S.F. = 1, with the paper's points at l/t = 100.
+/// Top of the tip-slope plot [deg]: a full turn.
+const MAX_SLOPE_SHOWN: f64 = 360.0;
+
+/// Paper Fig. 22a: θ₀,max = 2 (l/t) σ_y/E, S.F. = 1, with the paper's points
+/// at l/t = 100, in degrees.
 fn tip_slope_vs_slenderness(path: &Path) -> PlotResult {
     let root = BitMapBackend::new(path, SIZE).into_drawing_area();
     let mut chart = chart(
         &root,
         "Stress-limited tip slope (pure end moment, S.F. = 1)",
         0.0..500.0,
-        0.0..6.0,
-        ("slenderness l/t", "max tip slope θ₀,max [rad]"),
+        0.0..MAX_SLOPE_SHOWN,
+        ("slenderness l/t [–]", "max tip slope θ₀,max [deg]"),
     )?;
     for (material, color) in MATERIALS.iter().zip(COLORS) {
         let points = sweep(1.0, 500.0, 200)
@@ -158,19 +229,21 @@ fn tip_slope_vs_slenderness(path: &Path) -> PlotResult {
                         1.0,
                         LENGTH,
                         LENGTH / ratio,
-                    )?,
+                    )?
+                    .to_degrees(),
                 ))
             })
             .collect::<Result<Vec<_>, flexgear::design::DesignError>>()?;
-        let visible = points.into_iter().filter(|p| p.1 <= 6.0);
+        let visible = points.into_iter().filter(|p| p.1 <= MAX_SLOPE_SHOWN);
         draw_line(&mut chart, visible, material.name, color.stroke_width(2))?;
     }
     draw_paper_points(
         &mut chart,
-        [(100.0, 2.05), (100.0, 1.40)],
-        "paper, l/t = 100: 2.05 and 1.40 rad",
+        [(100.0, 2.05f64.to_degrees()), (100.0, 1.40f64.to_degrees())],
+        "paper, l/t = 100: 2.05 rad (117°), 1.40 rad (80°)",
     )?;
-    finish_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+    // Below the lines, which all rise from the origin.
+    finish_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
     root.present()?;
     Ok(())
 }
@@ -183,12 +256,16 @@ fn prb1r_path_vs_arc(path: &Path) -> PlotResult {
         "Tip path under an end moment: PRB 1R vs exact arc",
         0.0..1.05,
         0.0..0.8,
-        ("a/l", "b/l"),
+        (
+            "tip position a/l along the undeformed link [–]",
+            "tip deflection b/l [–]",
+        ),
     )?;
     let slopes = sweep(1e-6, END_MOMENT_TIP_SLOPE_LIMIT, 200);
     let arc = slopes.clone().map(|s| (s.sin() / s, (1.0 - s.cos()) / s));
     let arc_label = "exact arc: a/l = sin θ₀/θ₀, b/l = (1 − cos θ₀)/θ₀";
-    draw_line(&mut chart, arc, arc_label, BLACK.stroke_width(3))?;
+    // Wide and pale under the PRB path, so both show where they coincide.
+    draw_line(&mut chart, arc, arc_label, BLACK.mix(0.3).stroke_width(7))?;
     let prb = slopes
         .map(|s| END_MOMENT.tip_at_tip_slope(s))
         .map(|t| (t.x, t.y));
@@ -199,17 +276,20 @@ fn prb1r_path_vs_arc(path: &Path) -> PlotResult {
         COLORS[1].stroke_width(2),
     )?;
     let marks: Vec<f64> = (1..=8).map(|k| (15.0 * k as f64).to_radians()).collect();
-    chart.draw_series(
-        marks
-            .iter()
-            .map(|&s| Circle::new((s.sin() / s, (1.0 - s.cos()) / s), 4, BLACK.filled())),
-    )?;
+    chart
+        .draw_series(
+            marks
+                .iter()
+                .map(|&s| Circle::new((s.sin() / s, (1.0 - s.cos()) / s), 4, BLACK.filled())),
+        )?
+        .label("exact arc every 15° of θ₀")
+        .legend(|(x, y)| Circle::new((x + 10, y), 4, BLACK.filled()));
     chart
         .draw_series(marks.iter().map(|&s| {
             let t = END_MOMENT.tip_at_tip_slope(s);
             TriangleMarker::new((t.x, t.y), 6, COLORS[1].filled())
         }))?
-        .label("markers every 15° of θ₀ (to 120°)")
+        .label("PRB 1R every 15° of θ₀ (to 120°)")
         .legend(|(x, y)| TriangleMarker::new((x + 10, y), 6, COLORS[1].filled()));
     finish_legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
     root.present()?;
@@ -224,7 +304,10 @@ fn prb_models_tip_force(path: &Path) -> PlotResult {
         "Vertical tip force: elastica vs PRB 1R vs PRB 3R",
         0.0..10.0,
         0.0..0.9,
-        ("force index α² = F l²/(E I)", "tip deflection / l"),
+        (
+            "force index α² = F l²/(E I) [–]",
+            "tip displacement / l [–]",
+        ),
     )?;
     let loads: Vec<TipLoad> = sweep(0.0, 10.0, 100)
         .map(|a| TipLoad::force(a, FRAC_PI_2))
@@ -247,23 +330,30 @@ fn prb_models_tip_force(path: &Path) -> PlotResult {
             tips: exact,
             color: BLACK,
             width: 4,
+            marker: None,
         },
         Curve {
             name: "PRB 1R (Howell)",
             tips: one,
             color: COLORS[1],
             width: 2,
+            marker: Some(Marker::Triangle),
         },
         Curve {
             name: "PRB 3R (Su 2009)",
             tips: three,
             color: COLORS[0],
             width: 2,
+            marker: Some(Marker::Circle),
         },
     ];
     for curve in curves {
         let Curve {
-            name, color, width, ..
+            name,
+            color,
+            width,
+            marker,
+            ..
         } = curve;
         let against_load = |f: fn(&TipPose) -> f64| -> Vec<(f64, f64)> {
             loads
@@ -273,23 +363,31 @@ fn prb_models_tip_force(path: &Path) -> PlotResult {
                 .collect()
         };
         let (vertical, horizontal) = (against_load(|t| t.y), against_load(|t| 1.0 - t.x));
-        draw_line(
-            &mut chart,
-            vertical,
-            &format!("{name}: b/l"),
-            color.stroke_width(width),
-        )?;
-        chart
+        let style = color.stroke_width(width);
+        let solid = chart
+            .draw_series(LineSeries::new(vertical.iter().copied(), style))?
+            .label(format!("{name}: b/l"));
+        with_marker_legend(solid, marker, style, false);
+        let dashed = chart
             .draw_series(DashedLineSeries::new(
-                horizontal,
+                horizontal.iter().copied(),
                 8,
                 5,
-                color.stroke_width(width),
+                style,
             ))?
-            .label(format!("{name}: 1 − a/l"))
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 8, y)], color.stroke_width(width))
-            });
+            .label(format!("{name}: 1 − a/l"));
+        with_marker_legend(dashed, marker, style, true);
+        if let Some(marker) = marker {
+            for points in [&vertical, &horizontal] {
+                let marked = marker.indices(points.len()).map(|i| points[i]);
+                match marker {
+                    Marker::Triangle => chart
+                        .draw_series(marked.map(|p| TriangleMarker::new(p, 6, color.filled())))?,
+                    Marker::Circle => chart
+                        .draw_series(marked.map(|p| Circle::new(p, 5, color.stroke_width(2))))?,
+                };
+            }
+        }
     }
     let linear = sweep(0.0, 2.4, 20).map(|a| (a, a / 3.0));
     draw_line(
@@ -312,7 +410,7 @@ fn ground_angle_vs_slenderness(path: &Path) -> PlotResult {
         "Maximum ground angle (L₀ = l, S.F. = 1, θ₀,max ≤ 124.4°)",
         0.0..200.0,
         0.0..30.0,
-        ("slenderness l/t", "max ground angle [deg]"),
+        ("slenderness l/t [–]", "max ground angle γ_g,max [deg]"),
     )?;
     for (material, color) in MATERIALS.iter().zip(COLORS) {
         let mut points = Vec::new();
