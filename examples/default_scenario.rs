@@ -21,11 +21,14 @@ mod labels;
 
 const STOP_TIME: f64 = 20.0;
 
+/// One CSV column: FMU variable name, its FMU unit, and how to read it.
+pub type Column = (&'static str, &'static str, fn(&Outputs) -> f64);
+
 /// The CSV's columns after `time [s]`: FlexGear.fmu's variable name, its FMU
 /// unit (as in `crates/flexgear-fmu/src/variables.rs`, so a column reads like
 /// the FMU's output of the same name; `tests/default_scenario_csv.rs` checks
 /// both against the committed `modelDescription.xml`), and the value.
-pub const COLUMNS: [(&str, &str, fn(&Outputs) -> f64); 10] = [
+pub const COLUMNS: [Column; 10] = [
     ("fuselage.roll", "rad", |o| o.roll),
     ("reference.roll", "rad", |o| o.reference_roll),
     ("control.error", "rad", |o| o.control_error),

@@ -83,10 +83,13 @@ impl ModelDescription {
     }
 }
 
+/// `(variable name, unit)` of each Real variable that declares a unit.
+type VariableUnits = Vec<(String, String)>;
+
 /// The attributes fmi-schema 0.8 does not read (its `Real` has no `unit`,
 /// though the XSD's `RealAttributes` do): each Real variable's `unit`, by
 /// variable name, and the `DisplayUnit`s of `UnitDefinitions`.
-fn units_of(xml: &str) -> Result<(Vec<(String, String)>, Vec<DisplayUnit>), String> {
+fn units_of(xml: &str) -> Result<(VariableUnits, Vec<DisplayUnit>), String> {
     use quick_xml::events::Event;
     let mut reader = quick_xml::Reader::from_str(xml);
     let (mut variable_units, mut display_units) = (Vec::new(), Vec::new());
