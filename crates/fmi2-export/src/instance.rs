@@ -12,6 +12,7 @@ use super::model::{Fmi2Model, ModelError, StepFailure};
 use super::state::State;
 use super::types::{fmi2Boolean, fmi2Status, fmi2String, Fmi2StatusKind, FMI2_FALSE, FMI2_TRUE};
 use super::variable::{Causality, ValueReference, Variability};
+use super::warning::{Reported, Warnings};
 
 /// Relative tolerance for comparing communication points with the instance
 /// time and the stop time: `|a - b| <= TIME_MATCH · max(1, |b|)`. Far above the
@@ -47,6 +48,9 @@ pub struct Instance<M> {
     pub(crate) logger: Logger,
     pub(crate) run: Run,
     model: M,
+    /// The warning causes sent so far (not part of the FMU state: a
+    /// rollback does not repeat a warning the user has seen).
+    warned: Reported,
     /// The strings of the last `fmi2GetString`, alive until the next one.
     strings: Vec<CString>,
 }
@@ -66,16 +70,31 @@ impl<M: Fmi2Model> Instance<M> {
             logger,
             run: Run::instantiated(),
             model,
+            warned: Reported::default(),
             strings: Vec::new(),
         }
     }
 
-    /// `fmi2Reset`: back to `instantiated` with the start values; the
-    /// logging switches stay.
+    /// `fmi2Reset`: back to `instantiated` with the start values and every
+    /// warning cause re-armed; the logging switches stay.
     pub fn reset(&mut self) -> Result<fmi2Status, String> {
         self.model = M::new();
         self.run = Run::instantiated();
+        self.warned.clear();
         Ok(fmi2Status::Ok)
+    }
+
+    /// The model's validity check in `function` ([`Fmi2Model::check_validity`]):
+    /// `fmi2Warning` when it sent a warning, else `fmi2OK`.
+    fn check_validity(&mut self, function: &'static str) -> fmi2Status {
+        let time = self.model.time();
+        let mut warnings = Warnings::new(&self.logger, &mut self.warned, function, time);
+        self.model.check_validity(&mut warnings);
+        if warnings.sent() {
+            fmi2Status::Warning
+        } else {
+            fmi2Status::Ok
+        }
     }
 
     /// `fmi2SetDebugLogging`.
@@ -118,11 +137,12 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(fmi2Status::Ok)
     }
 
-    /// `fmi2ExitInitializationMode`: the model checks parameter consistency.
+    /// `fmi2ExitInitializationMode`: the model checks parameter
+    /// consistency, then the validity of its initial state (warnings).
     pub fn exit_initialization_mode(&mut self) -> Result<fmi2Status, String> {
         self.model.exit_initialization_mode().map_err(model_error)?;
         self.run.state = State::StepComplete;
-        Ok(fmi2Status::Ok)
+        Ok(self.check_validity("fmi2ExitInitializationMode"))
     }
 
     /// `fmi2Terminate`.
@@ -330,7 +350,8 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     /// `fmi2DoStep`: checks the step, the communication point and the stop
-    /// time, then lets the model advance. Allocates only on a failure path.
+    /// time, then lets the model advance and check its validity. Allocates
+    /// only on a failure path or to send a warning (once per cause).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<fmi2Status, String> {
         if !(h.is_finite() && h > 0.0) {
             return Err(format!(
@@ -354,7 +375,7 @@ impl<M: Fmi2Model> Instance<M> {
             ));
         }
         match self.model.do_step(t, h) {
-            Ok(()) => Ok(fmi2Status::Ok),
+            Ok(()) => Ok(self.check_validity("fmi2DoStep")),
             Err(StepFailure::Discard {
                 last_successful_time,
                 reason,

@@ -17,6 +17,7 @@
 //! | [`access`] | value-reference lookup and the per-variable set rules |
 //! | [`fmu_state`] | saved FMU states and their checked byte format |
 //! | [`logger`] | the importer's logger, gated by category |
+//! | [`warning`] | the model's validity warnings, each sent once per instance |
 //! | [`guid`] | the GUID: a hash of the interface |
 //! | [`types`] | the C types of the FMI 2.0 headers |
 //! | [`units`] | a shared catalogue of SI units and display units |
@@ -41,6 +42,7 @@ pub mod table;
 pub mod types;
 pub mod units;
 pub mod variable;
+pub mod warning;
 
 pub use model::{Fmi2Model, ModelError, StepFailure};
 pub use table::Table;

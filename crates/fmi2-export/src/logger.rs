@@ -1,11 +1,15 @@
 //! Logging through the importer's `fmi2CallbackLogger` only (FMI 2.0.4
 //! §2.1.5): `logger(env, instanceName, status, category, "%s", message)`.
 //!
-//! Messages of status `fmi2Discard`, `fmi2Error` and `fmi2Fatal` are always
-//! sent (they say why a call did not do what was asked, which the importer
-//! must learn whether or not it enabled debug logging); every other message
-//! only when debug logging is on for its category (or for [`LOG_ALL`]). The gate is checked before the message is formatted, so a
-//! silent logger allocates nothing.
+//! Messages of status `fmi2Warning`, `fmi2Discard`, `fmi2Error` and
+//! `fmi2Fatal` are always sent (they say why a call did not do what was
+//! asked, or that its result needs attention, which the importer must learn
+//! whether or not it enabled debug logging; FMI 2.0.4 §2.1.3 expects the
+//! message of an `fmi2Warning` to have been shown to the user); every other
+//! message only when debug logging is on for its category (or for
+//! [`LOG_ALL`]). The gate is checked before the message is formatted, so a
+//! silent logger allocates nothing. Warnings are sent once per cause and
+//! instance ([`super::warning`]).
 
 use std::ffi::{CStr, CString};
 use std::fmt;
@@ -13,7 +17,7 @@ use std::fmt;
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use super::variable::LogCategory;
 
-/// Warnings of the FMU.
+/// Warnings of the FMU (always sent, once per cause: [`super::warning`]).
 pub const LOG_STATUS_WARNING: &str = "logStatusWarning";
 /// Why a call returned `fmi2Discard`.
 pub const LOG_STATUS_DISCARD: &str = "logStatusDiscard";
@@ -131,7 +135,7 @@ impl Logger {
     }
 
     fn is_enabled(&self, status: fmi2Status, category: &str) -> bool {
-        status >= fmi2Status::Discard
+        status >= fmi2Status::Warning
             || self
                 .categories
                 .iter()

@@ -13,6 +13,7 @@ use std::fmt;
 use super::fmu_state::{Decoder, Encoder};
 use super::table::{Place, Table};
 use super::variable::{Causality, ValueReference};
+use super::warning::Warnings;
 
 /// An FMU model behind the generic FMI 2.0 Co-Simulation layer.
 ///
@@ -151,6 +152,20 @@ pub trait Fmi2Model: Table + Clone + Send {
 
     /// The model's current time.
     fn time(&self) -> f64;
+
+    /// Checks that the model is still inside the range where its physics
+    /// holds, and reports each cause that is not with
+    /// [`Warnings::warn`]: the layer calls it after a successful
+    /// `fmi2ExitInitializationMode` and after every completed `fmi2DoStep`,
+    /// sends each cause once per instance (until `fmi2Reset`) as an
+    /// `fmi2Warning` in `logStatusWarning`, and returns `fmi2Warning` from
+    /// the call that sent one ([`crate::warning`]). Must not allocate
+    /// unless it reports a cause not yet reported (check
+    /// [`Warnings::pending`] before any costly work a message needs). The
+    /// default checks nothing.
+    fn check_validity(&mut self, warnings: &mut Warnings<'_>) {
+        let _ = warnings;
+    }
 
     /// Appends a pointer-free encoding of everything that affects future
     /// outputs. The default writes every parameter in table order, then

@@ -162,3 +162,93 @@ fn the_guid_is_a_deterministic_hash_of_the_interface() {
     let described = guid(leaked_info(|v| v[0].description = "reworded"));
     assert_eq!(described, g, "a description is not interface");
 }
+
+/// Steps `s` by 1 s from `from` to `to` s with `in.real = 600`, so that
+/// `out.real` passes [`Y_WARNING_LIMIT`] = 1000 in the step to 2 s (1200);
+/// returns each step's status.
+fn steps_past_the_limit(s: &Session, from: u32, to: u32) -> Vec<fmi2Status> {
+    assert_eq!(s.set_real(IN_REAL, 600.0), fmi2Status::Ok);
+    (from..to).map(|k| s.step(f64::from(k), 1.0)).collect()
+}
+
+/// The warnings among `records`: (category, message) of status fmi2Warning.
+fn warnings(records: Vec<fmi2_testing::log_capture::LogRecord>) -> Vec<(String, String)> {
+    records
+        .into_iter()
+        .filter(|r| r.status == fmi2Status::Warning)
+        .map(|r| (r.category, r.message))
+        .collect()
+}
+
+#[test]
+fn a_warning_is_sent_once_per_cause_with_its_status_and_rearmed_by_reset() {
+    let once = vec![(
+        "logStatusWarning".to_owned(),
+        "fmi2DoStep at t = 2 s: out.real = 1200 > 1000".to_owned(),
+    )];
+    // Debug logging off: warnings are sent anyway, as discard reasons are.
+    let s = Session::with_logging(false);
+    s.initialize();
+    let statuses = steps_past_the_limit(&s, 0, 6);
+    assert_eq!(
+        statuses,
+        [
+            fmi2Status::Ok,
+            fmi2Status::Warning,
+            fmi2Status::Ok,
+            fmi2Status::Ok,
+            fmi2Status::Ok,
+            fmi2Status::Ok
+        ],
+        "fmi2Warning from the step that sent it, fmi2OK from the others past the limit"
+    );
+    assert_eq!(
+        s.get_real(OUT_REAL),
+        (fmi2Status::Ok, 3600.0),
+        "steps complete"
+    );
+    assert_eq!(
+        warnings(s.logged()),
+        once,
+        "once, though five steps end past the limit"
+    );
+
+    // fmi2SetFMUstate does not re-arm: the instance has said it.
+    let (status, before) = s.get_state();
+    assert_eq!(status, fmi2Status::Ok);
+    assert_eq!(s.reset(), fmi2Status::Ok);
+    s.initialize();
+    assert_eq!(steps_past_the_limit(&s, 0, 1), [fmi2Status::Ok]);
+    let (status, below) = s.get_state();
+    assert_eq!(status, fmi2Status::Ok);
+    assert!(
+        warnings(s.logged()).is_empty(),
+        "below the limit: no warning"
+    );
+    // fmi2Reset re-arms.
+    assert_eq!(steps_past_the_limit(&s, 1, 3)[0], fmi2Status::Warning);
+    assert_eq!(
+        warnings(s.logged()),
+        once,
+        "after fmi2Reset the cause is sent again"
+    );
+    assert_eq!(s.set_state(below), fmi2Status::Ok);
+    assert_eq!(
+        steps_past_the_limit(&s, 1, 3),
+        [fmi2Status::Ok, fmi2Status::Ok]
+    );
+    assert!(
+        warnings(s.logged()).is_empty(),
+        "a rollback does not repeat the warning"
+    );
+    assert_eq!(s.free_state(before), fmi2Status::Ok);
+    assert_eq!(s.free_state(below), fmi2Status::Ok);
+
+    // Never sent below the limit.
+    let s = Session::initialized();
+    assert_eq!(s.set_real(IN_REAL, 100.0), fmi2Status::Ok);
+    for k in 0..10 {
+        assert_eq!(s.step(f64::from(k), 1.0), fmi2Status::Ok);
+    }
+    assert!(warnings(s.logged()).is_empty());
+}

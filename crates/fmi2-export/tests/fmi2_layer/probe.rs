@@ -8,6 +8,7 @@ use fmi2_export::fmu_state::{Decoder, Encoder};
 use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
 use fmi2_export::types::*;
 use fmi2_export::variable::*;
+use fmi2_export::warning::{Cause, Warnings};
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 
 pub const P_FIXED: u32 = 1;
@@ -29,6 +30,10 @@ pub const UNKNOWN: u32 = 999;
 
 /// Where a discarded step stops: this fraction of the step.
 pub const DISCARD_FRACTION: f64 = 0.5;
+/// `out.real` above this is the probe's one warning cause ([`Y_LARGE`]).
+pub const Y_WARNING_LIMIT: f64 = 1000.0;
+/// The probe's warning cause: `out.real > Y_WARNING_LIMIT`.
+pub const Y_LARGE: Cause = Cause::new(0);
 /// The consistency rule of `exit_initialization_mode`.
 pub const MAX_COUNT_TIMES_FIXED: f64 = 100.0;
 
@@ -314,6 +319,14 @@ impl Fmi2Model for Probe {
     }
     fn time(&self) -> f64 {
         self.time
+    }
+    fn check_validity(&mut self, warnings: &mut Warnings<'_>) {
+        if self.y > Y_WARNING_LIMIT {
+            warnings.warn(
+                Y_LARGE,
+                format_args!("out.real = {} > {Y_WARNING_LIMIT}", self.y),
+            );
+        }
     }
     fn serialize(&self, out: &mut Vec<u8>) {
         let mut e = Encoder::new(out);
