@@ -10,6 +10,7 @@
 //! stress ratio    σ_i / (σ_y / S.F.)                          [-]
 //! ```
 
+use super::leg::Section;
 use super::plant::{Coordinates, ModelError, Plant};
 use super::Inputs;
 
@@ -23,6 +24,27 @@ pub struct LegOutputs {
     pub root_moment: f64,
     pub root_stress: f64,
     pub stress_ratio: f64,
+}
+
+impl LegOutputs {
+    /// The outputs of leg `leg` (0 right, 1 left) of `section` at `(q, q̇)`:
+    /// the formulas of the module documentation, without evaluating the
+    /// plant (cheap enough for a check after every step).
+    pub fn of(section: &Section, q: &Coordinates, qd: &Coordinates, leg: usize) -> LegOutputs {
+        let l = section.length;
+        let (q1, q2) = (q[1 + 2 * leg], q[2 + 2 * leg]);
+        let root_moment = 2.0 * section.bending_stiffness * q1 / (l * l);
+        let root_stress = root_moment.abs() / section.section_modulus;
+        LegOutputs {
+            q: [q1, q2],
+            q_rate: [qd[1 + 2 * leg], qd[2 + 2 * leg]],
+            tip_deflection: q1 + q2,
+            tip_slope: (2.0 * q1 + 3.0 * q2) / l,
+            root_moment,
+            root_stress,
+            stress_ratio: root_stress / section.allowable_stress,
+        }
+    }
 }
 
 /// Every output of the plant at one instant.
@@ -59,22 +81,7 @@ impl Outputs {
         inputs: &Inputs,
     ) -> Result<Self, ModelError> {
         let evaluation = plant.evaluate(t, q, qd, inputs)?;
-        let section = &plant.section;
-        let l = section.length;
-        let legs = [0, 1].map(|i| {
-            let (q1, q2) = (q[1 + 2 * i], q[2 + 2 * i]);
-            let root_moment = 2.0 * section.bending_stiffness * q1 / (l * l);
-            let root_stress = root_moment.abs() / section.section_modulus;
-            LegOutputs {
-                q: [q1, q2],
-                q_rate: [qd[1 + 2 * i], qd[2 + 2 * i]],
-                tip_deflection: q1 + q2,
-                tip_slope: (2.0 * q1 + 3.0 * q2) / l,
-                root_moment,
-                root_stress,
-                stress_ratio: root_stress / section.allowable_stress,
-            }
-        });
+        let legs = [0, 1].map(|i| LegOutputs::of(&plant.section, q, qd, i));
         let kinetic_energy = plant.kinetic_energy(q, qd);
         let potential_energy = plant.potential_energy(q);
         let applied_torque = if plant.hold_roll {

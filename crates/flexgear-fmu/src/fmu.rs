@@ -7,9 +7,11 @@ use flexgear::model::{Coordinates, Inputs, Params, Ramp};
 use flexgear::simulation::{Simulation, Snapshot, State};
 use flexgear::solver::{Integrator, Stats};
 use fmi2_export::fmu_state::{Decoder, Encoder};
+use fmi2_export::warning::Warnings;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 use std::cell::Cell;
 
+use crate::validity;
 use crate::variables::MODEL_INFO;
 
 /// One FlexGear instance.
@@ -170,6 +172,12 @@ impl Fmi2Model for FlexGearFmu {
 
     fn time(&self) -> f64 {
         self.sim.time()
+    }
+
+    /// The legs' yield and Ritz-range warnings ([`crate::validity`]).
+    fn check_validity(&mut self, warnings: &mut Warnings<'_>) {
+        let state = self.sim.state();
+        validity::check_legs(&self.sim.plant().section, &state.q, &state.qd, warnings);
     }
 
     fn serialize_state(&self, e: &mut Encoder<'_>) {

@@ -4,11 +4,13 @@
 //! Co-Simulation FMU (docs/FMU.md): [`variables`] is the one variable table,
 //! [`fmu`] the [`fmi2_export::Fmi2Model`] around a
 //! [`flexgear::simulation::Simulation`], and the crate's cdylib exports the
-//! 34 `fmi2*` functions for it.
+//! 34 `fmi2*` functions for it; [`validity`] says when the model leaves
+//! the range it is good for (warnings, once per cause).
 
 #![allow(non_snake_case)] // the library is named `FlexGear` so the binary is `libFlexGear.so`
 
 pub mod fmu;
+pub mod validity;
 pub mod variables;
 
 pub use fmu::FlexGearFmu;

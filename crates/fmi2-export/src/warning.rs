@@ -118,7 +118,8 @@ impl<'a> Warnings<'a> {
     }
 
     /// Reports `cause` with `message`: logged as
-    /// `"<function> at t = <time> s: <message>"` with status `fmi2Warning`
+    /// `"<function> at t = <time> s: <message>"` (the time rounded to the
+    /// nanosecond) with status `fmi2Warning`
     /// in `logStatusWarning` the first time, ignored afterwards.
     pub fn warn(&mut self, cause: Cause, message: fmt::Arguments<'_>) {
         if self.reported.contains(cause) {
@@ -126,10 +127,12 @@ impl<'a> Warnings<'a> {
         }
         self.reported.0 |= cause.bit();
         self.sent = true;
+        // The time to the nanosecond, so `0.051000000000000004` reads `0.051`.
+        let time = (self.time * 1e9).round() / 1e9;
         self.logger.log(
             fmi2Status::Warning,
             LOG_STATUS_WARNING,
-            format_args!("{} at t = {} s: {message}", self.function, self.time),
+            format_args!("{} at t = {time} s: {message}", self.function),
         );
     }
 

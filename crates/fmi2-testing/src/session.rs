@@ -187,6 +187,13 @@ impl<M: Fmi2Model> Session<M> {
     pub fn logged(&self) -> Vec<LogRecord> {
         self.log.take()
     }
+    /// The messages of status `fmi2Warning` logged so far (taking all).
+    pub fn warnings(&self) -> Vec<LogRecord> {
+        self.logged()
+            .into_iter()
+            .filter(|r| r.status == fmi2Status::Warning)
+            .collect()
+    }
     /// The text of the last message with status `fmi2Error` (taking all).
     pub fn last_error(&self) -> String {
         self.logged()
