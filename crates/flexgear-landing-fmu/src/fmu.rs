@@ -23,9 +23,11 @@ use flexgear::landing::{
 };
 use flexgear::model::params::ParamError;
 use fmi2_export::fmu_state::{Decoder, Encoder};
+use fmi2_export::warning::Warnings;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 use std::cell::{Ref, RefCell};
 
+use crate::validity;
 use crate::variables::MODEL_INFO;
 
 /// What the output rows read: the outputs of the current state and the
@@ -50,6 +52,9 @@ pub struct FlexGearLandingFmu {
     /// The outputs of the current state, or why there are none; `None`
     /// until read after a change.
     observed: RefCell<Option<Result<Observed, String>>>,
+    /// `landing.maxStressRatio` at the last validity check that evaluated
+    /// the outputs ([`validity::needs_outputs`]).
+    stress_checked_up_to: f64,
 }
 
 fn error(e: impl std::fmt::Display) -> ModelError {
@@ -206,6 +211,7 @@ impl Fmi2Model for FlexGearLandingFmu {
             inconsistent: None,
             sim: RefCell::new(sim),
             observed: RefCell::new(None),
+            stress_checked_up_to: 0.0,
         }
     }
 
@@ -239,6 +245,7 @@ impl Fmi2Model for FlexGearLandingFmu {
     fn exit_initialization_mode(&mut self) -> Result<(), ModelError> {
         self.params.validate().map_err(error)?;
         self.inconsistent = None;
+        self.stress_checked_up_to = 0.0;
         *self.sim_mut() =
             Self::start(self.params, self.sim_mut().time(), *self.sim_mut().inputs())?;
         self.state_changed();
@@ -256,6 +263,20 @@ impl Fmi2Model for FlexGearLandingFmu {
 
     fn time(&self) -> f64 {
         self.sim().time()
+    }
+
+    /// The legs' yield warnings ([`crate::validity`]).
+    fn check_validity(&mut self, warnings: &mut Warnings<'_>) {
+        let max = self.sim_mut().metrics().max_stress_ratio;
+        if !validity::needs_outputs(max, self.stress_checked_up_to, warnings) {
+            return;
+        }
+        self.stress_checked_up_to = max;
+        let allowable = self.sim_mut().plant().section.allowable_stress;
+        // No outputs (a failed evaluation) is the master's error to read.
+        if let Ok(observed) = self.outputs() {
+            validity::check_legs(&observed, allowable, warnings);
+        }
     }
 
     /// The dynamic part of the FMU state is the simulation's snapshot,
@@ -281,6 +302,7 @@ impl Fmi2Model for FlexGearLandingFmu {
             )));
         }
         *self.sim_mut() = LandingSimulation::from_snapshot(snapshot).map_err(error)?;
+        self.stress_checked_up_to = 0.0;
         self.state_changed();
         Ok(())
     }
