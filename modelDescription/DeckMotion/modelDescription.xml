@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DeckMotion" guid="{29cb507c-9f40-444e-5d72-ec1fe4eb8d4a}" description="Helideck landing-spot motion of a frigate-like ship in a regular or irregular sea (body axes x forward, y starboard, z down; roll &gt; 0 starboard down, pitch &gt; 0 bow up, heave &gt; 0 down; FlexGear.deck.roll = -DeckMotion.roll)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DeckMotion" guid="{ce198270-8534-58c2-6470-d73978b96bfe}" description="Helideck landing-spot motion of a frigate-like ship in a regular or irregular sea (body axes x forward, y starboard, z down; roll &gt; 0 starboard down, pitch &gt; 0 bow up, heave &gt; 0 down; FlexGear.deck.roll = -DeckMotion.roll)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DeckMotion" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -128,8 +128,8 @@
     <ScalarVariable name="timeOffset" valueReference="107" description="Added to the simulation time before the sea is evaluated: picks a window of the same sea" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="heading" valueReference="108" description="Main direction the waves travel relative to the bow: 180 deg head seas, 90 deg waves from port, 0 following" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    <ScalarVariable name="heading" valueReference="108" description="Main direction the waves travel relative to the bow: 180 deg head seas, 90 deg waves from port, 0 following (in [-2 pi, 2 pi]: both the 0..360 and the -180..180 deg conventions)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="2.6179938779914944"/>
     </ScalarVariable>
     <ScalarVariable name="speed" valueReference="109" description="Ship speed through the water" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="kn" min="0" start="7.716666666666667"/>

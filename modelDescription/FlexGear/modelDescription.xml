@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexGear" guid="{ed83ba29-13ea-163b-4b3b-6ac1c2b67e7a}" description="Compliant robotic landing gear of a VTOL UAV: rigid fuselage rolling about its centre, two flexible Euler-Bernoulli legs (FFRF, 2-term Ritz), reference-velocity PD roll control (Drones 2025, 9(6), 434)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexGear" guid="{e40b2729-e486-e1e0-ce89-8992229c5841}" description="Compliant robotic landing gear of a VTOL UAV: rigid fuselage rolling about its centre, two flexible Euler-Bernoulli legs (FFRF, 2-term Ritz), reference-velocity PD roll control (Drones 2025, 9(6), 434)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FlexGear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -114,11 +114,11 @@
     <ScalarVariable name="leg.dampingRatio" valueReference="18" description="Damping ratio of the first leg mode (stiffness-proportional damping; 0 = undamped)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.attachAngle" valueReference="19" description="Angle of the leg roots below the body x-axis (0 = paper geometry)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="leg.attachAngle" valueReference="19" description="Angle of the leg roots below the body x-axis (0 = paper geometry; in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.splayAngle" valueReference="20" description="Angle of the undeformed legs below the body x-axis (0 = horizontal legs)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="leg.splayAngle" valueReference="20" description="Angle of the undeformed legs below the body x-axis (0 = horizontal legs; in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="environment.gravity" valueReference="30" description="Gravitational acceleration, acting along -y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
@@ -129,8 +129,8 @@
     <ScalarVariable name="model.holdRoll" valueReference="32" description="Test-rig mode: lock the fuselage roll at init.roll so only the legs move" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="init.roll" valueReference="40" description="Initial fuselage roll angle (counter-clockwise positive)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="init.roll" valueReference="40" description="Initial fuselage roll angle (counter-clockwise positive; in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="init.rollRate" valueReference="41" description="Initial fuselage roll rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
@@ -150,8 +150,8 @@
     <ScalarVariable name="reference.source" valueReference="50" description="Desired-roll source: 1 sinusoid (the paper&apos;s a sin(2 pi f t)), 2 deck (the inputs deck.roll, deck.rollRate, deck.rollAcceleration)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="reference.amplitude" valueReference="51" description="Amplitude a of the sinusoidal desired roll" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
+    <ScalarVariable name="reference.amplitude" valueReference="51" description="Amplitude a of the sinusoidal desired roll (in [-pi, pi])" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="reference.frequency" valueReference="52" description="Frequency f of the sinusoidal desired roll (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Hz" min="0" start="0.2"/>

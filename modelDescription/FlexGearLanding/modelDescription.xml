@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexGearLanding" guid="{5ab9ec56-834a-ddf9-227a-0e8a2750989b}" description="Touchdown and levelling of a VTOL UAV on a rolling, heaving deck: free fuselage, compliant legs as pseudo-rigid-body chains (PRB 3R or Hencky), penalty contact with LuGre friction, belt-driven levelling, landing loads, slide and tip-over margin" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexGearLanding" guid="{87f77256-10e1-83d0-0f3c-0bc1b94c671d}" description="Touchdown and levelling of a VTOL UAV on a rolling, heaving deck: free fuselage, compliant legs as pseudo-rigid-body chains (PRB 3R or Hencky), penalty contact with LuGre friction, belt-driven levelling, landing loads, slide and tip-over margin" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FlexGearLanding" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -132,11 +132,11 @@
     <ScalarVariable name="leg.dampingRatio" valueReference="18" description="Damping ratio zeta of the clamped leg&apos;s first mode (joint dampers c_j = 2 zeta k_j / omega_1; 0 = undamped)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.attachAngle" valueReference="19" description="Angle of the leg roots below the body x-axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="leg.attachAngle" valueReference="19" description="Angle of the leg roots below the body x-axis (in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="leg.splayAngle" valueReference="20" description="Angle of the undeformed legs below the body x-axis (&gt; 0 points the legs down)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    <ScalarVariable name="leg.splayAngle" valueReference="20" description="Angle of the undeformed legs below the body x-axis (&gt; 0 points the legs down; in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="leg.chain" valueReference="21" description="Pseudo-rigid-body chain of each leg: 1 prb3r (Su 2009, three joints), 2 uniform (leg.joints joints)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
@@ -210,8 +210,8 @@
     <ScalarVariable name="reference.source" valueReference="80" description="Desired-roll source: 0 level, 1 sinusoid (reference.amplitude, .frequency), 2 deck (deck.roll, .rollRate, .rollAcceleration), 3 input (reference.roll, .rollRate, .rollAcceleration)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="reference.amplitude" valueReference="81" description="Amplitude a of the sinusoidal desired roll (reference.source = 1)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
+    <ScalarVariable name="reference.amplitude" valueReference="81" description="Amplitude a of the sinusoidal desired roll (reference.source = 1; in [-pi, pi])" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="reference.frequency" valueReference="82" description="Frequency f of the sinusoidal desired roll (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Hz" min="0" start="0.2"/>
@@ -228,8 +228,8 @@
     <ScalarVariable name="init.offset" valueReference="93" description="Start position along the deck from the landing spot (deck.x, deck.y)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="init.roll" valueReference="94" description="Fuselage roll at the start (inertial, counter-clockwise positive)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="init.roll" valueReference="94" description="Fuselage roll at the start (inertial, counter-clockwise positive; in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="init.rollRate" valueReference="95" description="Fuselage roll rate at the start" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>

@@ -14,10 +14,18 @@
 use flexgear::model::ReferenceSource;
 use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
 use fmi2_export::variable::*;
+use std::f64::consts::PI;
 
 use crate::fmu::FlexGearFmu;
 
 const DEG: Option<&str> = Some("deg");
+/// The range of the angle parameters \[rad\]: half a turn either way,
+/// `[-pi, pi]` (the table's `min`/`max`, so the layer refuses a value
+/// outside with the variable, the bound and the value). Every attitude and
+/// leg direction is reached once inside it; a value outside is the same
+/// angle counted again or, far more likely, one in degrees (10 deg given
+/// as 10 rad).
+const ANGLE: Kind = Kind::real("rad", DEG).with_min(-PI).with_max(PI);
 const MM: Option<&str> = Some("mm");
 
 fmi2_export::variable_table! {
@@ -35,19 +43,19 @@ fmi2_export::variable_table! {
     LEG_YIELD_STRENGTH = 16: real_parameter("leg.yieldStrength", "Yield strength of the link material", Fixed, Kind::real("Pa", Some("MPa")).with_min(0.0), 1170e6, leg.yield_strength);
     LEG_SAFETY_FACTOR = 17: real_parameter("leg.safetyFactor", "Safety factor: allowable stress = yield strength / safety factor", Fixed, Kind::real("1", None).with_min(0.0), 1.0, leg.safety_factor);
     LEG_DAMPING_RATIO = 18: real_parameter("leg.dampingRatio", "Damping ratio of the first leg mode (stiffness-proportional damping; 0 = undamped)", Fixed, Kind::real("1", None).with_min(0.0), 0.01, leg.damping_ratio);
-    LEG_ATTACH_ANGLE = 19: real_parameter("leg.attachAngle", "Angle of the leg roots below the body x-axis (0 = paper geometry)", Fixed, Kind::real("rad", DEG), 0.0, leg.attach_angle);
-    LEG_SPLAY_ANGLE = 20: real_parameter("leg.splayAngle", "Angle of the undeformed legs below the body x-axis (0 = horizontal legs)", Fixed, Kind::real("rad", DEG), 0.0, leg.splay_angle);
+    LEG_ATTACH_ANGLE = 19: real_parameter("leg.attachAngle", "Angle of the leg roots below the body x-axis (0 = paper geometry; in [-pi, pi])", Fixed, ANGLE, 0.0, leg.attach_angle);
+    LEG_SPLAY_ANGLE = 20: real_parameter("leg.splayAngle", "Angle of the undeformed legs below the body x-axis (0 = horizontal legs; in [-pi, pi])", Fixed, ANGLE, 0.0, leg.splay_angle);
     GRAVITY = 30: real_parameter("environment.gravity", "Gravitational acceleration, acting along -y", Fixed, Kind::real("m/s2", None), 9.81, gravity);
     NONLINEAR = 31: boolean_parameter("model.nonlinear", "true: full FFRF model; false: the paper's linear model (constant inertia, no velocity-quadratic terms)", Fixed, true, nonlinear);
     HOLD_ROLL = 32: boolean_parameter("model.holdRoll", "Test-rig mode: lock the fuselage roll at init.roll so only the legs move", Fixed, false, hold_roll);
-    INIT_ROLL = 40: real_parameter("init.roll", "Initial fuselage roll angle (counter-clockwise positive)", Fixed, Kind::real("rad", DEG), 0.0, init.roll);
+    INIT_ROLL = 40: real_parameter("init.roll", "Initial fuselage roll angle (counter-clockwise positive; in [-pi, pi])", Fixed, ANGLE, 0.0, init.roll);
     INIT_ROLL_RATE = 41: real_parameter("init.rollRate", "Initial fuselage roll rate", Fixed, Kind::real("rad/s", Some("deg/s")), 0.0, init.roll_rate);
     INIT_LEG_R_Q1 = 42: real_parameter("init.legR.q1", "Initial right-leg Ritz coordinate q1 (the (x/l)^2 shape)", Fixed, Kind::real("m", MM), 7.5e-3, init.leg_r[0]);
     INIT_LEG_R_Q2 = 43: real_parameter("init.legR.q2", "Initial right-leg Ritz coordinate q2 (the (x/l)^3 shape)", Fixed, Kind::real("m", MM), -2.5e-3, init.leg_r[1]);
     INIT_LEG_L_Q1 = 44: real_parameter("init.legL.q1", "Initial left-leg Ritz coordinate q1 (along the left leg's normal, which points down)", Fixed, Kind::real("m", MM), -7.5e-3, init.leg_l[0]);
     INIT_LEG_L_Q2 = 45: real_parameter("init.legL.q2", "Initial left-leg Ritz coordinate q2", Fixed, Kind::real("m", MM), 2.5e-3, init.leg_l[1]);
     REFERENCE_SOURCE = 50: integer_parameter_via("reference.source", "Desired-roll source: 1 sinusoid (the paper's a sin(2 pi f t)), 2 deck (the inputs deck.roll, deck.rollRate, deck.rollAcceleration)", Fixed, Kind::INTEGER.with_min(1.0).with_max(2.0), 1, ReferenceSource::index, ReferenceSource::from_index, reference.source);
-    REFERENCE_AMPLITUDE = 51: real_parameter("reference.amplitude", "Amplitude a of the sinusoidal desired roll", Tunable, Kind::real("rad", DEG), 0.17453292519943295, reference.amplitude);
+    REFERENCE_AMPLITUDE = 51: real_parameter("reference.amplitude", "Amplitude a of the sinusoidal desired roll (in [-pi, pi])", Tunable, ANGLE, 0.17453292519943295, reference.amplitude);
     REFERENCE_FREQUENCY = 52: real_parameter("reference.frequency", "Frequency f of the sinusoidal desired roll (>= 0)", Tunable, Kind::real("Hz", None).with_min(0.0), 0.2, reference.frequency);
     CONTROLLER_LAMBDA = 60: real_parameter("controller.lambda", "Reference-velocity gain lambda (>= 0)", Tunable, Kind::real("1/s", None).with_min(0.0), 4.0, controller.lambda);
     CONTROLLER_KD = 61: real_parameter("controller.kd", "Derivative gain K_D (>= 0)", Tunable, Kind::real("N.m.s/rad", None).with_min(0.0), 5.0, controller.kd);

@@ -271,6 +271,27 @@ fn every_validation_rule_reaches_the_importer_with_its_message() {
             0.0,
             "solver.maxStep must be > 0, got 0",
         ),
+        // Angles: half a turn either way (in degrees by mistake, refused).
+        (
+            vr::INIT_ROLL,
+            10.0,
+            "init.roll must be <= 3.141592653589793, got 10",
+        ),
+        (
+            vr::LEG_ATTACH_ANGLE,
+            -3.5,
+            "leg.attachAngle must be >= -3.141592653589793, got -3.5",
+        ),
+        (
+            vr::LEG_SPLAY_ANGLE,
+            30.0,
+            "leg.splayAngle must be <= 3.141592653589793, got 30",
+        ),
+        (
+            vr::REFERENCE_AMPLITUDE,
+            -10.0,
+            "reference.amplitude must be >= -3.141592653589793, got -10",
+        ),
     ];
     for &(vr, value, message) in cases {
         let s = Session::new();

@@ -16,10 +16,18 @@
 use flexgear::landing::params::{ChainKind, Engage, LandingReference};
 use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
 use fmi2_export::variable::*;
+use std::f64::consts::PI;
 
 use crate::fmu::FlexGearLandingFmu;
 
 const DEG: Option<&str> = Some("deg");
+/// The range of the angle parameters \[rad\]: half a turn either way,
+/// `[-pi, pi]` (the table's `min`/`max`, so the layer refuses a value
+/// outside with the variable, the bound and the value). Every attitude and
+/// leg direction is reached once inside it; a value outside is the same
+/// angle counted again or, far more likely, one in degrees (10 deg given
+/// as 10 rad).
+const ANGLE: Kind = Kind::real("rad", DEG).with_min(-PI).with_max(PI);
 const DEG_PER_S: Option<&str> = Some("deg/s");
 const MM: Option<&str> = Some("mm");
 const MPA: Option<&str> = Some("MPa");
@@ -39,8 +47,8 @@ fmi2_export::variable_table! {
     LEG_YIELD_STRENGTH = 16: real_parameter("leg.yieldStrength", "Yield strength of the link material", Fixed, Kind::real("Pa", MPA).with_min(0.0), 1170e6, leg.yield_strength);
     LEG_SAFETY_FACTOR = 17: real_parameter("leg.safetyFactor", "Safety factor: allowable stress = yield strength / safety factor", Fixed, Kind::real("1", None).with_min(0.0), 1.0, leg.safety_factor);
     LEG_DAMPING_RATIO = 18: real_parameter("leg.dampingRatio", "Damping ratio zeta of the clamped leg's first mode (joint dampers c_j = 2 zeta k_j / omega_1; 0 = undamped)", Fixed, Kind::real("1", None).with_min(0.0), 0.02, leg.damping_ratio);
-    LEG_ATTACH_ANGLE = 19: real_parameter("leg.attachAngle", "Angle of the leg roots below the body x-axis", Fixed, Kind::real("rad", DEG), 0.0, leg.attach_angle);
-    LEG_SPLAY_ANGLE = 20: real_parameter("leg.splayAngle", "Angle of the undeformed legs below the body x-axis (> 0 points the legs down)", Fixed, Kind::real("rad", DEG), 0.8, leg.splay_angle);
+    LEG_ATTACH_ANGLE = 19: real_parameter("leg.attachAngle", "Angle of the leg roots below the body x-axis (in [-pi, pi])", Fixed, ANGLE, 0.0, leg.attach_angle);
+    LEG_SPLAY_ANGLE = 20: real_parameter("leg.splayAngle", "Angle of the undeformed legs below the body x-axis (> 0 points the legs down; in [-pi, pi])", Fixed, ANGLE, 0.8, leg.splay_angle);
     LEG_CHAIN = 21: integer_parameter_via("leg.chain", "Pseudo-rigid-body chain of each leg: 1 prb3r (Su 2009, three joints), 2 uniform (leg.joints joints)", Fixed, Kind::INTEGER.with_min(1.0).with_max(2.0), 1, ChainKind::code, ChainKind::from_code, chain.kind);
     LEG_JOINTS = 22: integer_parameter("leg.joints", "Joints N of the uniform chain (>= 1; leg.chain = 2): converges to the Euler-Bernoulli beam as N grows", Fixed, Kind::INTEGER.with_min(1.0), 10, chain.joints);
     FOOT_MASS = 30: real_parameter("foot.mass", "Point mass of each foot at the leg tip", Fixed, Kind::real("kg", None).with_min(0.0), 0.05, foot.mass);
@@ -65,13 +73,13 @@ fmi2_export::variable_table! {
     CONTROLLER_ENGAGE = 75: integer_parameter_via("controller.engage", "When the levelling loop engages: 1 at the first touchdown (weight on wheels), 0 at the start time", Fixed, Kind::INTEGER.with_min(0.0).with_max(1.0), 1, Engage::code, Engage::from_code, activation.engage);
     CONTROLLER_RAMP_TIME = 76: real_parameter("controller.rampTime", "Time over which u ramps up after engaging, u * min(1, (t - t_engage)/rampTime); 0 = no ramp", Fixed, Kind::real("s", None).with_min(0.0), 0.2, activation.ramp_time);
     REFERENCE_SOURCE = 80: integer_parameter_via("reference.source", "Desired-roll source: 0 level, 1 sinusoid (reference.amplitude, .frequency), 2 deck (deck.roll, .rollRate, .rollAcceleration), 3 input (reference.roll, .rollRate, .rollAcceleration)", Fixed, Kind::INTEGER.with_min(0.0).with_max(3.0), 0, LandingReference::code, LandingReference::from_code, reference.source);
-    REFERENCE_AMPLITUDE = 81: real_parameter("reference.amplitude", "Amplitude a of the sinusoidal desired roll (reference.source = 1)", Tunable, Kind::real("rad", DEG), 0.17453292519943295, reference.amplitude);
+    REFERENCE_AMPLITUDE = 81: real_parameter("reference.amplitude", "Amplitude a of the sinusoidal desired roll (reference.source = 1; in [-pi, pi])", Tunable, ANGLE, 0.17453292519943295, reference.amplitude);
     REFERENCE_FREQUENCY = 82: real_parameter("reference.frequency", "Frequency f of the sinusoidal desired roll (>= 0)", Tunable, Kind::real("Hz", None).with_min(0.0), 0.2, reference.frequency);
     INIT_CLEARANCE = 90: real_parameter("init.clearance", "Gap between the lowest foot and the deck at the start (>= 0)", Fixed, Kind::real("m", MM).with_min(0.0), 0.05, init.clearance);
     INIT_SINK_RATE = 91: real_parameter("init.sinkRate", "Downward speed of the fuselage at the start (inertial, > 0 descending)", Fixed, Kind::real("m/s", None), 0.5, init.sink_rate);
     INIT_LATERAL_VELOCITY = 92: real_parameter("init.lateralVelocity", "Inertial x speed of the fuselage at the start (> 0 to starboard)", Fixed, Kind::real("m/s", None), 0.0, init.lateral_velocity);
     INIT_OFFSET = 93: real_parameter("init.offset", "Start position along the deck from the landing spot (deck.x, deck.y)", Fixed, Kind::real("m", MM), 0.0, init.offset);
-    INIT_ROLL = 94: real_parameter("init.roll", "Fuselage roll at the start (inertial, counter-clockwise positive)", Fixed, Kind::real("rad", DEG), 0.0, init.roll);
+    INIT_ROLL = 94: real_parameter("init.roll", "Fuselage roll at the start (inertial, counter-clockwise positive; in [-pi, pi])", Fixed, ANGLE, 0.0, init.roll);
     INIT_ROLL_RATE = 95: real_parameter("init.rollRate", "Fuselage roll rate at the start", Fixed, Kind::real("rad/s", DEG_PER_S), 0.0, init.roll_rate);
     SOLVER_RELATIVE_TOLERANCE = 100: real_parameter("solver.relativeTolerance", "Relative tolerance of the integrator's local error (fmi2SetupExperiment's tolerance overrides it)", Tunable, Kind::real("1", None).with_min(0.0).with_max(1.0), 1e-6, solver.relative_tolerance);
     SOLVER_ABSOLUTE_TOLERANCE = 101: real_parameter("solver.absoluteTolerance", "Absolute tolerance of the local error, in state units (m, rad, m/s, rad/s)", Tunable, Kind::real("1", None).with_min(0.0), 1e-6, solver.absolute_tolerance);

@@ -216,6 +216,27 @@ fn single_value_rules_are_refused_at_once_with_their_message() {
             "init.clearance must be >= 0, got -0.01",
         ),
         (vr::LEG_LENGTH, 0.0, "leg.length must be > 0, got 0"),
+        // Angles: half a turn either way (in degrees by mistake, refused).
+        (
+            vr::INIT_ROLL,
+            5.0,
+            "init.roll must be <= 3.141592653589793, got 5",
+        ),
+        (
+            vr::LEG_SPLAY_ANGLE,
+            45.0,
+            "leg.splayAngle must be <= 3.141592653589793, got 45",
+        ),
+        (
+            vr::LEG_ATTACH_ANGLE,
+            -4.0,
+            "leg.attachAngle must be >= -3.141592653589793, got -4",
+        ),
+        (
+            vr::REFERENCE_AMPLITUDE,
+            10.0,
+            "reference.amplitude must be <= 3.141592653589793, got 10",
+        ),
     ];
     for &(vr, value, message) in cases {
         let s = Session::new();

@@ -21,6 +21,12 @@ pub const KNOT: f64 = 1852.0 / 3600.0;
 pub const MIN_COMPONENTS: i32 = 150;
 /// The most wave components of an irregular sea.
 pub const MAX_COMPONENTS: i32 = 300;
+/// `|heading|` must not exceed this \[rad\]: one full turn, `2π`. A heading
+/// is a direction, so every value is reached inside `[-2π, 2π]` in both
+/// the `0..360°` and the `-180..180°` conventions; beyond it the same
+/// direction is counted again or, far more likely, the value is in degrees
+/// (`heading = 400`).
+pub const HEADING_LIMIT: f64 = 2.0 * PI;
 
 /// Irregular sea from a spectrum, or one regular wave.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -59,7 +65,8 @@ pub struct DeckConfig {
     pub components: i32,
     /// Added to the time before the sea is evaluated \[s\] (picks a window).
     pub time_offset: f64,
-    /// Main wave direction relative to the bow \[rad\]; π = head seas.
+    /// Main wave direction relative to the bow \[rad\]; π = head seas;
+    /// within `±HEADING_LIMIT` (2π).
     pub heading: f64,
     /// Ship speed \[m/s\], >= 0.
     pub speed: f64,
@@ -167,6 +174,13 @@ impl DeckConfig {
                 )
             },
         )?;
+        rule(self.heading.abs() <= HEADING_LIMIT, || {
+            format!(
+                "heading = {} rad must be in [-2 pi, 2 pi] = [{}, {HEADING_LIMIT}] rad \
+                 (one turn either way; a heading in degrees must be converted to radians)",
+                self.heading, -HEADING_LIMIT
+            )
+        })?;
         non_negative("speed", self.speed, "")?;
         let ship = &self.ship;
         positive("ship.length", ship.length)?;
@@ -264,7 +278,15 @@ mod tests {
 
     #[test]
     fn bad_parameters_are_refused_by_name() {
-        let cases: [Case; 8] = [
+        let cases: [Case; 10] = [
+            (
+                |c| c.heading = 400.0,
+                "heading = 400 rad must be in [-2 pi, 2 pi]",
+            ),
+            (
+                |c| c.heading = -7.0,
+                "heading = -7 rad must be in [-2 pi, 2 pi]",
+            ),
             (
                 |c| c.significant_wave_height = -1.0,
                 "significantWaveHeight = -1",

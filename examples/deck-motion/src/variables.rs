@@ -4,7 +4,7 @@
 use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
 use fmi2_export::variable::*;
 
-use crate::config::{KNOT, MAX_COMPONENTS, MIN_COMPONENTS};
+use crate::config::{HEADING_LIMIT, KNOT, MAX_COMPONENTS, MIN_COMPONENTS};
 use crate::fmu::{
     sea_from_item, sea_item, seed_from_item, seed_item, spreading_from_item, spreading_item,
     DeckMotionFmu,
@@ -55,7 +55,7 @@ fmi2_export::variable_table! {
     SPREADING = 105: enumeration_parameter_via("spreading", "Directional spreading of an irregular sea about heading", Fixed, "Spreading", spreading_item::COSINE_SQUARED, spreading_item, spreading_from_item, spreading);
     WAVE_COMPONENTS = 106: integer_parameter("waveComponents", "Number of random-phase wave components of an irregular sea", Fixed, Kind::Integer { min: Some(MIN_COMPONENTS), max: Some(MAX_COMPONENTS) }, 200, components);
     TIME_OFFSET = 107: real_parameter("timeOffset", "Added to the simulation time before the sea is evaluated: picks a window of the same sea", Fixed, Kind::real("s", None), 0.0, time_offset);
-    HEADING = 108: real_parameter("heading", "Main direction the waves travel relative to the bow: 180 deg head seas, 90 deg waves from port, 0 following", Fixed, Kind::real("rad", DEG), 150.0 * std::f64::consts::PI / 180.0, heading);
+    HEADING = 108: real_parameter("heading", "Main direction the waves travel relative to the bow: 180 deg head seas, 90 deg waves from port, 0 following (in [-2 pi, 2 pi]: both the 0..360 and the -180..180 deg conventions)", Fixed, Kind::real("rad", DEG).with_min(-HEADING_LIMIT).with_max(HEADING_LIMIT), 150.0 * std::f64::consts::PI / 180.0, heading);
     SPEED = 109: real_parameter("speed", "Ship speed through the water", Fixed, Kind::real("m/s", Some("kn")).with_min(0.0), 15.0 * KNOT, speed);
     SHIP_LENGTH = 110: real_parameter("ship.length", "Waterline length L", Fixed, Kind::real("m", None), 132.0, ship.length);
     SHIP_BEAM = 111: real_parameter("ship.beam", "Beam B", Fixed, Kind::real("m", None), 17.4, ship.beam);

@@ -107,6 +107,41 @@ fn the_time_offset_picks_a_later_window_of_the_same_sea() {
     assert_eq!(real(&s, vr::ROLL), motion.at(offset + 1.0).roll.value);
 }
 
+/// The trial's `heading = 400` (rad, most likely meant as degrees) is
+/// refused when set, with the variable, the bound and the value; one turn
+/// either way is accepted in both conventions.
+#[test]
+fn a_heading_beyond_one_turn_is_refused_with_its_rule_and_value() {
+    for (heading, message) in [
+        (400.0, "heading must be <= 6.283185307179586, got 400"),
+        (-7.0, "heading must be >= -6.283185307179586, got -7"),
+    ] {
+        let s = Session::new();
+        assert_eq!(s.set_real(vr::HEADING, heading), fmi2Status::Error);
+        let logged = s.last_error();
+        assert!(
+            logged.ends_with(message),
+            "{logged:?} should end with {message:?}"
+        );
+    }
+    for heading in [
+        -std::f64::consts::TAU,
+        -1.5,
+        0.0,
+        4.7,
+        std::f64::consts::TAU,
+    ] {
+        let s = Session::new();
+        assert_eq!(
+            s.set_real(vr::HEADING, heading),
+            fmi2Status::Ok,
+            "{heading}"
+        );
+        s.initialize();
+        assert_eq!(s.step(0.0, STEP), fmi2Status::Ok);
+    }
+}
+
 #[test]
 fn bad_parameters_are_refused_with_their_names() {
     let s = Session::new();
