@@ -123,7 +123,7 @@
     <ScalarVariable name="environment.gravity" valueReference="30" description="Gravitational acceleration, acting along -y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="model.nonlinear" valueReference="31" description="true: full FFRF model; false: the paper&apos;s linear model (constant inertia, no velocity-quadratic terms)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model.nonlinear" valueReference="31" description="true: full FFRF model; false: the paper&apos;s linear model (constant inertia, no velocity-quadratic terms). For the default rig the roll differs by &lt; 2e-8 rad, and by &lt; 4e-7 rad within the Ritz range (docs/nonlinear_effect.png)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="model.holdRoll" valueReference="32" description="Test-rig mode: lock the fuselage roll at init.roll so only the legs move" causality="parameter" variability="fixed" initial="exact">

@@ -46,7 +46,7 @@ fmi2_export::variable_table! {
     LEG_ATTACH_ANGLE = 19: real_parameter("leg.attachAngle", "Angle of the leg roots below the body x-axis (0 = paper geometry; in [-pi, pi])", Fixed, ANGLE, 0.0, leg.attach_angle);
     LEG_SPLAY_ANGLE = 20: real_parameter("leg.splayAngle", "Angle of the undeformed legs below the body x-axis (0 = horizontal legs; in [-pi, pi])", Fixed, ANGLE, 0.0, leg.splay_angle);
     GRAVITY = 30: real_parameter("environment.gravity", "Gravitational acceleration, acting along -y", Fixed, Kind::real("m/s2", None), 9.81, gravity);
-    NONLINEAR = 31: boolean_parameter("model.nonlinear", "true: full FFRF model; false: the paper's linear model (constant inertia, no velocity-quadratic terms)", Fixed, true, nonlinear);
+    NONLINEAR = 31: boolean_parameter("model.nonlinear", "true: full FFRF model; false: the paper's linear model (constant inertia, no velocity-quadratic terms). For the default rig the roll differs by < 2e-8 rad, and by < 4e-7 rad within the Ritz range (docs/nonlinear_effect.png)", Fixed, true, nonlinear);
     HOLD_ROLL = 32: boolean_parameter("model.holdRoll", "Test-rig mode: lock the fuselage roll at init.roll so only the legs move", Fixed, false, hold_roll);
     INIT_ROLL = 40: real_parameter("init.roll", "Initial fuselage roll angle (counter-clockwise positive; in [-pi, pi])", Fixed, ANGLE, 0.0, init.roll);
     INIT_ROLL_RATE = 41: real_parameter("init.rollRate", "Initial fuselage roll rate", Fixed, Kind::real("rad/s", Some("deg/s")), 0.0, init.roll_rate);
