@@ -13,12 +13,14 @@
 //!
 //! The PRB chains have no validity warning of their own: neither Su (2009)
 //! nor docs/LANDING.md gives a joint-angle range for the PRB 3R constants.
-//! This project verifies them against the elastica up to a tip slope of
-//! 1.43 rad under a tip force and 2.05 rad under an end moment
-//! (tests/design_prb_accuracy.rs, docs/DESIGN.md §8); a default leg
-//! (l/t = 100, Ti-13) reaches its allowable stress at a tip slope of
-//! 2.05 rad under a pure moment (`leg.maxTipSlope`, paper Eq. 23) and
-//! earlier under a foot force, so the yield warning comes first.
+//! The FMU's documentation (`doc/assumptions.html`) states the PRB 3R
+//! accuracy for tip loads up to the yield moment (Su 2009), so the yield
+//! warning also marks the end of that range. This project verifies the
+//! constants against the elastica up to a tip slope of 1.43 rad under a
+//! tip force and 2.05 rad under an end moment (tests/design_prb_accuracy.rs,
+//! docs/DESIGN.md §8); a default leg (l/t = 100, Ti-13) reaches its
+//! allowable stress at a tip slope of 2.05 rad under a pure moment
+//! (`leg.maxTipSlope`, paper Eq. 23) and earlier under a foot force.
 
 use fmi2_export::warning::{Cause, Warnings};
 
