@@ -101,7 +101,6 @@ fn a_yielding_leg_is_warned_once_per_leg_and_reset_rearms_it() {
     let mut legs: Vec<&str> = Vec::new();
     for w in &warnings {
         let m = &w.message;
-        println!("{m}");
         assert!(m.starts_with("fmi2DoStep at t = "), "{m}");
         let leg = if m.contains("legR yields: legR.stressRatio = 1.") {
             "legR"
@@ -129,4 +128,79 @@ fn a_yielding_leg_is_warned_once_per_leg_and_reset_rearms_it() {
     let (_, _, again) = land(&s);
     let messages = |w: &[LogRecord]| w.iter().map(|r| r.message.clone()).collect::<Vec<_>>();
     assert_eq!(messages(&again), messages(&warnings));
+}
+
+/// `check_legs` on constructed outputs, through a capturing logger: a leg
+/// past yield at the communication point is named; a peak inside the step
+/// with neither leg past 1 now names the leg with the larger ratio (once,
+/// and only while no leg has been reported).
+#[test]
+fn the_leg_is_named_from_the_point_or_from_the_peak_inside_the_step() {
+    use flexgear::landing::LandingMetrics;
+    use fmi2_export::logger::{Logger, STANDARD_LOG_CATEGORIES};
+    use fmi2_export::warning::{Reported, Warnings};
+    use fmi2_testing::log_capture::LogCapture;
+    use FlexGearLanding::fmu::Observed;
+    use FlexGearLanding::validity::{check_legs, needs_outputs, YIELD};
+
+    let capture = LogCapture::new();
+    let callbacks = capture.callbacks();
+    let logger = Logger::new(
+        callbacks.logger,
+        callbacks.component_environment,
+        c"landing".to_owned(),
+        STANDARD_LOG_CATEGORIES,
+        false,
+    );
+    let observed = |right: f64, left: f64, peak: f64| {
+        let mut o = Observed {
+            now: Default::default(),
+            landing: LandingMetrics::default(),
+        };
+        o.now.legs[0].stress_ratio = right;
+        o.now.legs[1].stress_ratio = left;
+        o.now.legs[0].max_stress = right * 200e6;
+        o.now.legs[1].max_stress = left * 200e6;
+        o.landing.max_stress_ratio = peak;
+        o
+    };
+    let allowable = 200e6;
+
+    // The peak passed 1 inside the step; now both legs are below it.
+    let mut reported = Reported::default();
+    let mut w = Warnings::new(&logger, &mut reported, "fmi2DoStep", 0.1);
+    assert!(needs_outputs(1.3, 0.0, &w));
+    check_legs(&observed(0.8, 0.9, 1.3), allowable, &mut w);
+    assert!(w.sent());
+    let records = capture.take();
+    assert_eq!(records.len(), 1);
+    let m = &records[0].message;
+    assert!(
+        m.starts_with("fmi2DoStep at t = 0.1 s: legL yields: landing.maxStressRatio = 1.300 > 1 inside the last step"),
+        "{m}"
+    );
+    assert!(
+        m.contains("legR.stressRatio = 0.800, legL.stressRatio = 0.900"),
+        "{m}"
+    );
+    // The peak grows further, the right leg is past 1 now: named; the left
+    // one is not repeated, and no peak message follows.
+    let mut w = Warnings::new(&logger, &mut reported, "fmi2DoStep", 0.2);
+    assert!(needs_outputs(1.5, 1.3, &w));
+    check_legs(&observed(1.5, 1.2, 1.5), allowable, &mut w);
+    let records = capture.take();
+    assert_eq!(records.len(), 1, "{records:?}");
+    assert!(records[0]
+        .message
+        .contains("legR yields: legR.stressRatio = 1.500 > 1 (legR.maxStress 300.0 MPa over the allowable leg.yieldStrength / leg.safetyFactor = 200.0 MPa; landing.maxStressRatio = 1.500)"));
+    // Both reported: nothing more is needed or sent.
+    let w = Warnings::new(&logger, &mut reported, "fmi2DoStep", 0.3);
+    assert!(w.all_reported(&YIELD));
+    assert!(!needs_outputs(2.0, 1.5, &w));
+    // Below yield, or not grown since the last evaluation: no evaluation.
+    let mut fresh = Reported::default();
+    let w = Warnings::new(&logger, &mut fresh, "fmi2DoStep", 0.0);
+    assert!(!needs_outputs(0.99, 0.0, &w));
+    assert!(!needs_outputs(1.2, 1.2, &w));
+    assert!(capture.take().is_empty());
 }
