@@ -7,10 +7,12 @@
 //! the layer calls after a successful `fmi2ExitInitializationMode` and after
 //! every completed `fmi2DoStep`. The layer logs the first report of each
 //! cause with status `fmi2Warning` in category
-//! [`LOG_STATUS_WARNING`] (always sent, like the discard and error
-//! reasons: the standard's `fmi2Warning` presumes the message was shown,
-//! FMI 2.0.4 §2.1.3) and ignores its later reports, however many steps stay
-//! past the limit. `fmi2Reset` re-arms every cause; `fmi2SetFMUstate` does
+//! [`LOG_STATUS_WARNING`] and ignores its later reports, however many steps
+//! stay past the limit. Warnings are sent whether or not debug logging is
+//! on: FMI 2.0.4 §2.1.3 expects the message of an `fmi2Warning` to have
+//! been shown to the user, without the "if the FMU was called in debug mode
+//! (loggingOn = fmi2True)" it attaches to `fmi2Discard` (which this layer
+//! sends always too). `fmi2Reset` re-arms every cause; `fmi2SetFMUstate` does
 //! not (the user of this instance has been told).
 //!
 //! **Status.** The call that logged a warning returns `fmi2Warning`, every
