@@ -207,10 +207,6 @@ fn snapshot_continues_bit_for_bit() {
 /// position error (about the tolerance, 1e-6 m, at worst) over the impact
 /// speed (1.1 m/s), 1e-6 s at worst; measured 8e-12 s \[s\].
 const TOUCHDOWN_TOL: f64 = 1e-7;
-/// The loop engages at the end of that step, which the step-size control
-/// keeps short at the contact's kink (measured: 1.8 µs after the touchdown)
-/// \[s\].
-const ENGAGE_LAG: f64 = 1e-5;
 
 #[test]
 fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
@@ -224,11 +220,7 @@ fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
         before.push(sim.outputs().unwrap());
     }
     let touchdown = sim.metrics().touchdown_time;
-    let engaged = sim.engaged_at().expect("engaged at touchdown");
-    assert!(
-        (0.0..ENGAGE_LAG).contains(&(engaged - touchdown)),
-        "engaged at {engaged}, touchdown at {touchdown}"
-    );
+    assert_eq!(sim.engaged_at(), Some(touchdown));
     // Free fall of the rigid, straight gear until the lower foot has
     // closed the clearance h at the sink rate v₀: t = (√(v₀² + 2 g h) - v₀)/g.
     let (v0, h, g) = (p.init.sink_rate, p.init.clearance, p.gravity);
@@ -243,7 +235,7 @@ fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
         .all(|o| o.control_torque == 0.0 && o.control_error.abs() > 0.05));
     // Half-way up the ramp the command is half the law's value (the law
     // itself is the shared `model::controller::control`).
-    sim.advance_to(engaged + p.activation.ramp_time / 2.0)
+    sim.advance_to(touchdown + p.activation.ramp_time / 2.0)
         .unwrap();
     let o = sim.outputs().unwrap();
     let plant = sim.plant();
@@ -384,8 +376,7 @@ fn active_gear_levels_on_rolling_deck_where_passive_follows() {
 const COMMUNICATION_STEP: f64 = 1e-3;
 /// Positions at every communication point against a run at tolerance
 /// 1e-12 \[m\]: the accuracy target for the default landing
-/// (measured: 7.0e-7 m with the bristles' relaxed tolerance, 2.3e-7 m
-/// without; the dense output is of order 3, within the
+/// (measured: 2.3e-7 m; the dense output is of order 3, within the
 /// tolerance of 1e-6).
 const INTERPOLATED_POSITION_TOL: f64 = 1e-6;
 /// Steps an interpolating 1-ms run may take beyond one advance over the

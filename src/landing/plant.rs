@@ -425,8 +425,9 @@ impl LandingPlant {
     /// the deck, `landing.touchdownTime` becomes the time the lowest foot
     /// reached the deck on the step's dense output (located to the
     /// resolution of time by [`AcceptedStep::first_crossing`]), not the
-    /// point where it was found in contact. The loop still engages at
-    /// `t`: the step up to it was integrated without it.
+    /// point where it was found in contact, and a loop that engages at
+    /// touchdown ramps from that time (the step that found it, microseconds
+    /// long at a touchdown, was integrated without the loop).
     pub fn accept_in_step(
         &mut self,
         t: f64,
@@ -441,7 +442,13 @@ impl LandingPlant {
             self.crossing_scratch = scratch;
             if let Some(touchdown) = touchdown.filter(|&time| time <= t) {
                 self.metrics.touchdown_time = touchdown;
+                if self.engaged_at == Some(t) {
+                    self.engaged_at = Some(touchdown);
+                }
             }
+            // The search moved the bodies: the plant is left evaluated at
+            // `(t, y)`, as `accept` leaves it.
+            self.evaluate(t, y)?;
         }
         Ok(())
     }
@@ -459,25 +466,6 @@ impl LandingPlant {
             - self.params.foot.radius
     }
 }
-
-/// How much looser the bristles' tolerance is than their size alone would
-/// give. Their error reaches the positions only through the friction
-/// force, damped by the contact, so the error control need not resolve
-/// them to 4e-6 of their range. Measured on the default landing at the
-/// default tolerance (`cargo bench --bench landing`; positions against a
-/// tolerance-1e-12 run, the worst at every 1-ms point of
-/// `tests/landing_simulation.rs`):
-///
-/// | relaxation | steps | CPU | position at 5 s | worst at the 1-ms points |
-/// |---|---|---|---|---|
-/// | 1 | 716 | 8.9 ms | 8.2e-8 m | 2.3e-7 m |
-/// | 10 | 534 | 6.6 ms | 2.0e-8 m | |
-/// | 30 | 481 | 5.9 ms | 3.5e-8 m | 7.0e-7 m |
-/// | 100 | 447 | 5.4 ms | 3.6e-8 m | 1.07e-6 m |
-///
-/// 30 is the loosest of these that keeps every interpolated position
-/// within 1e-6 m.
-const BRISTLE_RELAXATION: f64 = 30.0;
 
 /// `ω₁ · 1 s`: the tolerance factor of the rates. A rate error at the
 /// (relaxed) tolerance moves the positions by at most their own tolerance
@@ -534,17 +522,19 @@ impl StiffSystem for LandingPlant {
 
     /// The bristle states get `solver.absoluteTolerance` scaled to their
     /// size: `|z| ≤ μ_s/σ₀` (7e-5 m by default), against positions of the
-    /// order of the leg length `l`, relaxed by [`BRISTLE_RELAXATION`]: their
-    /// factor is `30 μ_s/(σ₀ l)` (at most 1). The rates `q̇` get
-    /// `velocity_factor`: the tolerances are
+    /// order of the leg length `l`, so their factor is `μ_s/(σ₀ l)` (at
+    /// most 1; a looser one lengthens the steps, but the peaks the metrics
+    /// hold are sampled at the steps' ends and then depend on the
+    /// communication grid beyond `tests/python/test_landing_steps.py`'s
+    /// bounds: measured 0.98 of the bound at 3 times looser, 2.5 at 30).
+    /// The rates `q̇` get `velocity_factor`: the tolerances are
     /// stated for positions (m, rad), and a rate error `ε` in a motion of
     /// frequency `ω` moves the positions by about `ε/ω`.
     fn absolute_tolerance_factors(&self, factors: &mut [f64]) {
         factors.fill(1.0);
         factors[self.layout.qd()].fill(velocity_factor(&self.chain));
         let f = &self.params.friction;
-        let scale =
-            (BRISTLE_RELAXATION * f.static_coefficient / (f.sigma0 * self.section.length)).min(1.0);
+        let scale = (f.static_coefficient / (f.sigma0 * self.section.length)).min(1.0);
         if f.is_on() {
             for leg in 0..2 {
                 factors[self.layout.bristle(leg)] = scale;

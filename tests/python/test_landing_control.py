@@ -158,12 +158,27 @@ def test_a_new_input_value_without_a_derivative_holds_it(landing):
         assert fmu.get("control.desiredRoll") == 0.05
 
 
+def test_input_derivatives_up_to_the_third_give_the_taylor_cubic(landing):
+    """Orders 1-3 at a communication point: after it the input is the Taylor cubic
+    u + u1 tau + u2 tau^2/2 + u3 tau^3/6 (a master hands over its cubic interpolant; docs/FMU.md
+    section 3)."""
+    with landing.instance({"reference.source": 3}) as fmu:
+        vr = landing.vr("reference.roll")
+        fmu.step_to(0.1)
+        fmu.slave.setReal([vr], [0.01])
+        fmu.slave.setRealInputDerivatives([vr] * 3, [1, 2, 3], [0.2, -4.0, 30.0])
+        fmu.step_to(0.15)
+        tau = 0.05
+        cubic = 0.01 + 0.2 * tau - 4.0 * tau**2 / 2 + 30.0 * tau**3 / 6
+        assert abs(fmu.get("control.desiredRoll") - cubic) <= REFERENCE_ABS_TOL
+
+
 @pytest.mark.parametrize(
     "name, order",
-    [("deck.roll", 2), ("deck.roll", 0), ("fuselage.y", 1), ("controller.kp", 1)],
-    ids=["second-order", "zeroth-order", "an-output", "a-parameter"],
+    [("deck.roll", 4), ("deck.roll", 0), ("fuselage.y", 1), ("controller.kp", 1)],
+    ids=["fourth-order", "zeroth-order", "an-output", "a-parameter"],
 )
-def test_input_derivatives_only_of_order_one_and_of_inputs(landing, name, order):
+def test_input_derivatives_only_of_orders_one_to_three_and_of_inputs(landing, name, order):
     with landing.instance() as fmu:
         assert call_status(fmu.slave.setRealInputDerivatives, [landing.vr(name)], [order], [1.0]) == fmi2Error
         assert fmu.log.errors(), "refused without a logged reason"
