@@ -1213,7 +1213,7 @@ def timing_report(result: StudyResult, settings: Settings) -> str:
             f"control.error reads) {share(python)}; --profile's clock reads {share(total['clock_cost'])}"
         )
     runs = 2 * landings
-    lines.append(f"  per run {1e3 * cpu / runs:.0f} ms CPU; per gear step {1e6 * total['gear_steps'] / (runs * settings.steps):.1f} µs CPU")
+    lines.append(f"  per run {1e3 * cpu / runs:.0f} ms CPU; per {settings.step * 1e3:g} ms communication step of the gear {1e6 * total['gear_steps'] / (runs * settings.steps):.1f} µs CPU")
     return "\n".join(lines)
 
 
