@@ -32,9 +32,7 @@ from fmu_harness import Fmu, grid, locate_fmu  # noqa: E402
 
 TARGET_RATIO = 1.25
 LANDING_TARGET_RATIO = 1.5
-# FlexGearLanding's modelDescription.xml does not pass fmpy's validation yet (Boolean outputs declared
-# continuous; tests/python/test_landing_model_description.py): it is read without it.
-VALIDATES = {"Baseline": True, "FlexGear": True, "FlexGearLanding": False}
+MODELS = ("Baseline", "FlexGear", "FlexGearLanding")
 
 
 def timed(run) -> tuple[float, float]:
@@ -75,7 +73,7 @@ def main() -> int:
     parser.add_argument("--step", type=float, default=1e-3)
     args = parser.parse_args()
 
-    fmus = {name: Fmu(locate_fmu(name), validate=validates) for name, validates in VALIDATES.items()}
+    fmus = {name: Fmu(locate_fmu(name)) for name in MODELS}
     stops = {name: args.stop_time for name in fmus} | {"FlexGearLanding": args.landing_stop_time}
     steps = {name: int(round(stop / args.step)) for name, stop in stops.items()}
     print(f"fmpy benchmark: communication steps of {args.step:g} s ({steps['Baseline']} for Baseline and "
