@@ -96,6 +96,9 @@ STEP = DECK_STEP  # s, the gear's communication step (where control.error is sam
 # The deck reaches the gear as the cubic Hermite interpolant of each deck interval, handed over
 # exactly as its derivatives of orders 1 to 3 (FlexGearLanding takes up to the third).
 CUBIC_ORDERS = 3
+# The communication step of the worst landing's recorded re-run [s] (a whole fraction of the
+# deck step).
+RECORD_STEP = 1e-3
 DEFAULT_LANDINGS = 1000
 DEFAULT_SEED = 1
 DEFAULT_CHUNK = 20
@@ -1090,6 +1093,15 @@ def worst_landing(table: pd.DataFrame, max_slide: float) -> int | None:
     return int(active["landing"].iloc[int(np.argmax(badness.to_numpy()))])
 
 
+def recording_settings(settings: Settings) -> Settings:
+    """The worst landing's re-run at RECORD_STEP, so that its plot resolves the impacts (the
+    held metrics of its title are the table's), when that divides the deck step; else as run."""
+    ratio = settings.deck_step / RECORD_STEP
+    if RECORD_STEP < settings.step and abs(ratio - round(ratio)) <= 1e-9 * ratio:
+        return dataclasses.replace(settings, step=RECORD_STEP)
+    return settings
+
+
 def record_landing(sample: dict, fmus: dict[str, bytes], settings: Settings, every: int = 1) -> dict:
     """Re-run one landing (both gears) on this machine, recording every `every`-th step."""
     workdir = tempfile.mkdtemp(prefix="landing-record-")
@@ -1353,7 +1365,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         worst = worst_landing(table, args.max_slide)
         if worst is not None:
             sample = design(settings.landings, settings.seed).iloc[worst].to_dict()
-            record = record_landing(sample, fmus, settings)
+            record = record_landing(sample, fmus, recording_settings(settings))
             plot_history(record, sample, args.out / "worst_landing.png", outcome_text(table, worst))
             written.append("worst_landing.png")
         print(f"wrote {', '.join(str(args.out / name) for name in written)}")

@@ -506,3 +506,10 @@ def test_killed_worker_costs_only_its_chunk(tmp_path, short_study, two_workers, 
     assert killed
     assert killed[0] not in client.run(os.getpid).values()  # that process is gone
     pd.testing.assert_frame_equal(result.table, short_study.table)
+
+
+def test_the_worst_landing_is_recorded_at_1_ms_where_the_deck_step_allows():
+    assert ls.recording_settings(ls.Settings()).step == ls.RECORD_STEP
+    assert ls.recording_settings(ls.Settings()).deck_step == ls.DECK_STEP
+    odd = ls.Settings(step=0.0015, deck_step=0.0015)
+    assert ls.recording_settings(odd) == odd
