@@ -15,20 +15,18 @@ use flexgear::simulation::Simulation;
 use std::process::ExitCode;
 
 // The CSV header format shared with build-fmu's `*-default.csv`.
-#[path = "../build-fmu/src/labels.rs"]
-#[allow(dead_code)]
-mod labels;
+use plot_style::labels;
 
 const STOP_TIME: f64 = 20.0;
 
 /// One CSV column: FMU variable name, its FMU unit, and how to read it.
-pub type Column = (&'static str, &'static str, fn(&Outputs) -> f64);
+type Column = (&'static str, &'static str, fn(&Outputs) -> f64);
 
 /// The CSV's columns after `time [s]`: FlexGear.fmu's variable name, its FMU
 /// unit (as in `crates/flexgear-fmu/src/variables.rs`, so a column reads like
-/// the FMU's output of the same name; `tests/default_scenario_csv.rs` checks
-/// both against the committed `modelDescription.xml`), and the value.
-pub const COLUMNS: [Column; 10] = [
+/// the FMU's output of the same name; the tests below check both against the
+/// committed `modelDescription.xml`), and the value.
+const COLUMNS: [Column; 10] = [
     ("fuselage.roll", "rad", |o| o.roll),
     ("reference.roll", "rad", |o| o.reference_roll),
     ("control.error", "rad", |o| o.control_error),
@@ -42,7 +40,7 @@ pub const COLUMNS: [Column; 10] = [
 ];
 
 /// The CSV header: `time [s]`, then [`COLUMNS`] as `name [unit]`.
-pub fn header() -> String {
+fn header() -> String {
     std::iter::once(labels::column_header("time", "s"))
         .chain(
             COLUMNS
@@ -113,4 +111,61 @@ fn run() -> Result<(), String> {
         stats.forcing_evaluations
     );
     Ok(())
+}
+
+/// The CSV speaks FlexGear.fmu's language: each column is headed with an
+/// FMU variable's name and that variable's unit, as the committed
+/// `modelDescription/FlexGear/modelDescription.xml` (written from
+/// `crates/flexgear-fmu/src/variables.rs` and checked against it by that
+/// crate's `tests/model_description.rs`) declares them. Run by `cargo test`
+/// (`test = true` in the root `Cargo.toml`).
+#[cfg(test)]
+mod tests {
+    use super::{header, COLUMNS};
+
+    /// The FMU's model description, as committed.
+    const MODEL_DESCRIPTION: &str =
+        include_str!("../modelDescription/FlexGear/modelDescription.xml");
+
+    /// The `unit` of the `<Real>` of variable `name`, if the description has it.
+    fn unit_of(name: &str) -> Option<&'static str> {
+        let start = MODEL_DESCRIPTION.find(&format!("<ScalarVariable name=\"{name}\""))?;
+        let element = &MODEL_DESCRIPTION[start..];
+        let element = &element[..element.find("</ScalarVariable>")?];
+        let real = &element[element.find("<Real")?..];
+        let unit = &real[real.find("unit=\"")? + "unit=\"".len()..];
+        Some(&unit[..unit.find('"')?])
+    }
+
+    #[test]
+    fn columns_are_fmu_variables_with_their_units() {
+        for (name, unit, _) in COLUMNS {
+            assert_eq!(
+                unit_of(name),
+                Some(unit),
+                "`{name}` [{unit}] is not a FlexGear.fmu variable in that unit"
+            );
+        }
+    }
+
+    #[test]
+    fn header_is_time_then_name_and_unit_per_column() {
+        let header = header();
+        let columns: Vec<&str> = header.split(',').collect();
+        assert_eq!(columns[0], "time [s]");
+        assert_eq!(columns[1], "fuselage.roll [rad]");
+        assert_eq!(columns.len(), COLUMNS.len() + 1);
+        for (column, (name, unit, _)) in columns[1..].iter().zip(COLUMNS) {
+            let (n, u) = column.rsplit_once(" [").unwrap();
+            assert_eq!((n, u), (name, &*format!("{unit}]")));
+        }
+    }
+
+    /// The lookup itself finds what is there and nothing else.
+    #[test]
+    fn the_description_lookup_reads_units() {
+        assert_eq!(unit_of("leg.length"), Some("m"));
+        assert_eq!(unit_of("legR.stressRatio"), Some("1"));
+        assert_eq!(unit_of("roll"), None);
+    }
 }

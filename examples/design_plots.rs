@@ -26,13 +26,9 @@ use flexgear::design::tip::{TipLoad, TipPose};
 use flexgear::design::{max_ground_angle, max_tip_slope};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
-use plotters::style::{register_font, FontStyle};
-
-// Tick labels shared with build-fmu's plots: the decimals of the step, never `-0`.
-#[path = "../build-fmu/src/labels.rs"]
-#[allow(dead_code)]
-mod labels;
-use labels::{tick_label, MAX_TICKS};
+// Tick labels and font shared with build-fmu's plots: the decimals of the step, never `-0`.
+use plot_style::labels::{tick_label, MAX_TICKS};
+use plot_style::register_sans_serif;
 
 type PlotResult = Result<(), Box<dyn Error>>;
 type Plot = fn(&Path) -> PlotResult;
@@ -70,7 +66,6 @@ impl Marker {
 type Chart<'a, 'b> =
     ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
-const DEFAULT_FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 const SIZE: (u32, u32) = (900, 600);
 const COLORS: [RGBColor; 4] = [
     RGBColor(31, 119, 180),
@@ -86,22 +81,6 @@ const RIGHT_MARGIN: u32 = 35;
 /// Markers per marked curve: enough to tell overlapping curves apart, few
 /// enough not to hide the curve under them.
 const MARKERS: usize = 12;
-
-fn register_sans_serif() -> PlotResult {
-    let path = std::env::var("FLEXGEAR_FONT").unwrap_or_else(|_| DEFAULT_FONT.to_owned());
-    let bytes = std::fs::read(&path).map_err(|e| {
-        format!(
-            "font {path}: {e} (install the Debian package fonts-dejavu-core or set FLEXGEAR_FONT)"
-        )
-    })?;
-    register_font(
-        "sans-serif",
-        FontStyle::Normal,
-        Box::leak(bytes.into_boxed_slice()),
-    )
-    .map_err(|_| format!("font {path} is not a TrueType font"))?;
-    Ok(())
-}
 
 fn sweep(from: f64, to: f64, samples: usize) -> impl Iterator<Item = f64> + Clone {
     (0..=samples).map(move |i| from + (to - from) * i as f64 / samples as f64)

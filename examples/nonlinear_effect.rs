@@ -23,12 +23,11 @@ use std::error::Error;
 
 use flexgear::model::Params;
 use flexgear::simulation::Simulation;
+use plot_style::register_sans_serif;
 use plotters::prelude::*;
-use plotters::style::{register_font, FontStyle};
 
 const STOP_TIME: f64 = 20.0;
 const SAMPLE: f64 = 0.005;
-const DEFAULT_FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 const DEFAULT_OUTPUT: &str = "docs/nonlinear_effect.png";
 /// The Ritz range of FlexGear.fmu's warning (`validity.rs`): tip deflection
 /// over leg length.
@@ -84,22 +83,6 @@ fn log_sweep(from: f64, to: f64, n: usize) -> Vec<f64> {
     (0..=n)
         .map(|i| from * (to / from).powf(i as f64 / n as f64))
         .collect()
-}
-
-fn register_sans_serif() -> Result<(), Box<dyn Error>> {
-    let path = std::env::var("FLEXGEAR_FONT").unwrap_or_else(|_| DEFAULT_FONT.to_owned());
-    let bytes = std::fs::read(&path).map_err(|e| {
-        format!(
-            "font {path}: {e} (install the Debian package fonts-dejavu-core or set FLEXGEAR_FONT)"
-        )
-    })?;
-    register_font(
-        "sans-serif",
-        FontStyle::Normal,
-        Box::leak(bytes.into_boxed_slice()),
-    )
-    .map_err(|_| format!("font {path} is not a TrueType font"))?;
-    Ok(())
 }
 
 /// One panel: the roll difference (and the tip difference) against `x`.

@@ -7,8 +7,8 @@ use std::time::{Duration, Instant};
 use fmi2_describe::model_description::format_real;
 
 use crate::importer::{DisplayUnit, Fmu, VariableType};
-use crate::labels::column_header;
 use crate::registry::{Measure, Summary};
+use plot_style::labels::column_header;
 
 /// Samples of some real outputs at the communication points.
 #[derive(Debug, PartialEq)]

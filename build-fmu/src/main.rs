@@ -21,7 +21,6 @@ mod experiment;
 mod fmi_crate_reference;
 mod fmu_log;
 mod importer;
-mod labels;
 mod package;
 mod plot;
 mod registry;

@@ -8,7 +8,7 @@
 //!   FMU's unit with the FMU's own `DisplayUnit` factor (rad as deg, m as
 //!   mm); the y axis says the quantity and that unit, `[–]` for a ratio;
 //! * tick labels carry the decimals their step needs and never read `-0`
-//!   ([`crate::labels`]), and the margins leave room for the last one;
+//!   ([`plot_style::labels`]), and the margins leave room for the last one;
 //! * curves that may lie on top of each other stay apart: the first of a
 //!   panel is a wide pale line, the next ones narrower, darker and marked
 //!   with their own marker shape, drawn over it;
@@ -16,12 +16,12 @@
 //!   covers data.
 
 use plotters::prelude::*;
-use plotters::style::{register_font, FontStyle};
 
 use crate::experiment::Recording;
 use crate::importer::DisplayUnit;
-use crate::labels::{tick_label, MAX_TICKS};
 use crate::registry::Panel;
+use plot_style::labels::{tick_label, MAX_TICKS};
+use plot_style::register_sans_serif;
 
 const WIDTH: u32 = 1000;
 const PANEL_HEIGHT: u32 = 260;
@@ -41,9 +41,6 @@ const MARKERS_PER_SERIES: usize = 16;
 /// Points per series drawn; longer series are reduced to the minimum and
 /// maximum of each bucket, which keeps peaks that plain striding would skip.
 const MAX_POINTS: usize = 4000;
-
-/// Where the sans-serif font is read from unless `FLEXGEAR_FONT` is set.
-const DEFAULT_FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 /// Line colours, in series order: Okabe & Ito's colour-blind-safe palette
 /// (blue, vermillion, bluish green, reddish purple).
@@ -102,20 +99,6 @@ impl LineStyle {
     fn stroke(&self) -> ShapeStyle {
         self.color.mix(self.opacity).stroke_width(self.width)
     }
-}
-
-/// Registers the TrueType font plotters measures `sans-serif` text with.
-fn register_sans_serif() -> Result<(), String> {
-    let path = std::env::var("FLEXGEAR_FONT").unwrap_or_else(|_| DEFAULT_FONT.to_owned());
-    let bytes = std::fs::read(&path).map_err(|e| {
-        format!("font {path}: {e} (install fonts-dejavu-core or set FLEXGEAR_FONT)")
-    })?;
-    register_font(
-        "sans-serif",
-        FontStyle::Normal,
-        Box::leak(bytes.into_boxed_slice()),
-    )
-    .map_err(|_| format!("font {path} is not a TrueType font"))
 }
 
 /// `(factor, offset)` that shows a value in FMU unit `from` in `to`: the

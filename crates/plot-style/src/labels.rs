@@ -1,8 +1,4 @@
-//! The labels a reader of the workspace's outputs sees: plot tick labels and
-//! CSV column headers. Shared by build-fmu (its smoke-run SVGs and CSVs,
-//! [`crate::plot`], [`crate::experiment`]) and the root crate's examples
-//! (`design_plots.rs`, `default_scenario.rs`), which include this file by
-//! path; it depends on nothing but `std`, so all of them can.
+//! Plot tick labels and CSV column headers.
 //!
 //! A tick label carries as many decimals as the tick step needs and no more,
 //! and never reads `-0` (a tick at a rounding error below zero prints `0`).
