@@ -207,6 +207,22 @@ class Column:
 TIME_COLUMN = Column(name="time", model="", type="Real", unit="s", display_unit="s")
 
 
+class RecordedColumns:
+    """What a recorded run (a dataclass with `series` and `columns`) gives its plots: a
+    variable's column, and its series in the column's display unit."""
+
+    series: dict[str, np.ndarray]
+    columns: list[Column]
+
+    def column(self, name: str) -> Column:
+        (column,) = [c for c in self.columns if c.name == name]
+        return column
+
+    def display(self, name: str) -> np.ndarray:
+        """The series in its display unit (deg, mm, MPa, ...)."""
+        return self.column(name).display(self.series[name])
+
+
 def write_csv(path: str | os.PathLike, time: np.ndarray, columns: Sequence[Column], series: dict[str, np.ndarray]) -> Path:
     """Write the run as CSV: a header row of variable names (`time`, then each FMU's names as
     they are in its modelDescription), a second row of their units (SI, from the

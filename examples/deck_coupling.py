@@ -59,6 +59,7 @@ from coupling import (  # noqa: E402
     Column,
     FmuCallFailed,
     FmuLog,
+    RecordedColumns,
     communication_points,
     default_fmu_dir,
     default_output_dir,
@@ -578,7 +579,7 @@ def run_description(gear_model: str, sea: dict[str, object], steps: FixedSteps) 
 
 
 @dataclasses.dataclass
-class CouplingRun:
+class CouplingRun(RecordedColumns):
     """The recorded run: `time`, one array per recorded name (DeckMotion's `roll`, `rollRate`,
     `rollAcceleration`, then FlexGear's), their columns (units) and what ran."""
 
@@ -592,14 +593,6 @@ class CouplingRun:
 
     def max_stress_ratio(self) -> float:
         return max(float(np.max(self.series[n])) for n in ("legR.stressRatio", "legL.stressRatio"))
-
-    def column(self, name: str) -> Column:
-        (column,) = [c for c in self.columns if c.name == name]
-        return column
-
-    def display(self, name: str) -> np.ndarray:
-        """The series in its display unit (deg, mm, MPa, ...)."""
-        return self.column(name).display(self.series[name])
 
     def peaks(self, settled_from: float) -> list:
         """Largest |deck roll|, |tracking error|, |root stress| and stress ratio, whole run and settled."""

@@ -51,6 +51,7 @@ from coupling import (  # noqa: E402
     LANDING_DECK_TO_GEAR,
     Column,
     FmuCallFailed,
+    RecordedColumns,
     finish_axes,
     peak,
     print_peaks,
@@ -141,7 +142,7 @@ DECK_RECORDED = ("sway", "heave", "roll")
 
 
 @dataclasses.dataclass
-class LandingRun:
+class LandingRun(RecordedColumns):
     """The recorded landing: `time`, one array per recorded name (the gear's names, DeckMotion's
     `sway`, `heave`, `roll`, and the Booleans as 0/1 floats), the gear's geometry, the columns
     (units) and what ran."""
@@ -165,14 +166,6 @@ class LandingRun:
         out = {name: self.final(name) for name, _ in METRICS}
         out["landing.tippedOver"] = self.final("landing.tippedOver")
         return out
-
-    def column(self, name: str) -> Column:
-        (column,) = [c for c in self.columns if c.name == name]
-        return column
-
-    def display(self, name: str) -> np.ndarray:
-        """The series in its display unit (deg, mm, ...)."""
-        return self.column(name).display(self.series[name])
 
     def settled_from(self, settling_after_touchdown: float) -> float:
         """When the touchdown transient is over: `settling_after_touchdown` after the first

@@ -41,6 +41,18 @@ struct Difference {
     largest_roll: f64,
 }
 
+impl Difference {
+    /// The CSV row on stdout: sweep, amplitude, unit, then the differences.
+    fn print(&self, sweep: &str, amplitude: &str, unit: &str) {
+        println!(
+            "{sweep},{amplitude},{unit},{:.4e},{:.4e},{:.4e}",
+            self.roll,
+            self.roll / self.largest_roll,
+            self.tip
+        );
+    }
+}
+
 fn difference(params: Params) -> Result<Difference, Box<dyn Error>> {
     let mut full = Simulation::new(
         Params {
@@ -178,12 +190,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         let mut p = defaults;
         p.reference.amplitude = degrees.to_radians();
         let d = difference(p)?;
-        println!(
-            "reference.amplitude,{degrees:.4},deg,{:.4e},{:.4e},{:.4e}",
-            d.roll,
-            d.roll / d.largest_roll,
-            d.tip
-        );
+        d.print("reference.amplitude", &format!("{degrees:.4}"), "deg");
         amplitude_points.push((degrees, d));
     }
     let mut deflection_points = Vec::new();
@@ -195,21 +202,10 @@ fn main() -> Result<(), Box<dyn Error>> {
         p.init.leg_r = defaults.init.leg_r.map(|q| q * scale);
         p.init.leg_l = defaults.init.leg_l.map(|q| q * scale);
         let d = difference(p)?;
-        println!(
-            "initial tip deflection,{ratio:.4e},l,{:.4e},{:.4e},{:.4e}",
-            d.roll,
-            d.roll / d.largest_roll,
-            d.tip
-        );
+        d.print("initial tip deflection", &format!("{ratio:.4e}"), "l");
         deflection_points.push((ratio, d));
     }
-    let d = difference(defaults)?;
-    println!(
-        "default,,,{:.4e},{:.4e},{:.4e}",
-        d.roll,
-        d.roll / d.largest_roll,
-        d.tip
-    );
+    difference(defaults)?.print("default", "", "");
 
     register_sans_serif()?;
     let root = BitMapBackend::new(&output, (1500, 650)).into_drawing_area();

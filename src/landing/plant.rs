@@ -405,50 +405,55 @@ impl LandingPlant {
 }
 
 impl LandingPlant {
-    /// Updates the discrete states at the end of an accepted step `(t, y)`
-    /// (and at the start): the landing metrics, and the engage time at the
-    /// first touchdown when `controller.engage = 1`.
+    /// Updates the discrete states at the start `(t, y)`: the landing
+    /// metrics, and the engage time when a foot is already on the deck
+    /// and `controller.engage = 1`.
     pub fn accept(&mut self, t: f64, y: &[f64]) -> Result<(), LandingError> {
-        let sample = self.sample(t, y)?;
-        self.metrics.update(&sample);
-        if self.engaged_at.is_none()
-            && self.params.activation.engage == Engage::AtTouchdown
-            && self.metrics.touched_down()
-        {
-            self.engaged_at = Some(t);
-        }
-        Ok(())
+        self.update_discrete(t, y, None)
     }
 
-    /// [`LandingPlant::accept`] at a point `(t, y)` inside or at the end
-    /// of the accepted `step`: when that point is the first with a foot on
-    /// the deck, `landing.touchdownTime` becomes the time the lowest foot
-    /// reached the deck on the step's dense output (located to the
-    /// resolution of time by [`AcceptedStep::first_crossing`]), not the
-    /// point where it was found in contact, and a loop that engages at
-    /// touchdown ramps from that time (the step that found it, microseconds
-    /// long at a touchdown, was integrated without the loop).
+    /// The same at a point `(t, y)` inside or at the end of the accepted
+    /// `step`. When that point is the first with a foot on the deck,
+    /// `landing.touchdownTime` is the time the lowest foot reached the deck
+    /// on the step's dense output (located to the resolution of time by
+    /// [`AcceptedStep::first_crossing`]), not the point where it was found
+    /// in contact, and a loop that engages at touchdown ramps from that time
+    /// (the step that found it, microseconds long at a touchdown, was
+    /// integrated without the loop).
     pub fn accept_in_step(
         &mut self,
         t: f64,
         y: &[f64],
         step: &AcceptedStep<'_>,
     ) -> Result<(), LandingError> {
+        self.update_discrete(t, y, Some(step))
+    }
+
+    fn update_discrete(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        step: Option<&AcceptedStep<'_>>,
+    ) -> Result<(), LandingError> {
         let airborne = !self.metrics.touched_down();
-        self.accept(t, y)?;
-        if airborne && self.metrics.touched_down() {
+        let sample = self.sample(t, y)?;
+        self.metrics.update(&sample);
+        if let Some(step) = step.filter(|_| airborne && self.metrics.touched_down()) {
             let mut scratch = std::mem::take(&mut self.crossing_scratch);
             let touchdown = step.first_crossing(|t, y| self.lowest_gap(t, y), &mut scratch);
             self.crossing_scratch = scratch;
             if let Some(touchdown) = touchdown.filter(|&time| time <= t) {
                 self.metrics.touchdown_time = touchdown;
-                if self.engaged_at == Some(t) {
-                    self.engaged_at = Some(touchdown);
-                }
             }
             // The search moved the bodies: the plant is left evaluated at
-            // `(t, y)`, as `accept` leaves it.
+            // `(t, y)`, as the sample left it.
             self.evaluate(t, y)?;
+        }
+        if self.engaged_at.is_none()
+            && self.params.activation.engage == Engage::AtTouchdown
+            && self.metrics.touched_down()
+        {
+            self.engaged_at = Some(self.metrics.touchdown_time);
         }
         Ok(())
     }

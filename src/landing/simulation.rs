@@ -394,10 +394,15 @@ impl LandingSimulation {
         Ok(())
     }
 
-    /// The discrete update at the integrator's point.
+    /// The discrete update at the integrator's point, the end of the step
+    /// the reports were inside.
     fn accept_at_point(&mut self) -> Result<(), SolverError<LandingError>> {
+        let step = self
+            .integrator
+            .last_step()
+            .expect("an integrator ahead has a last step");
         self.plant
-            .accept(self.time, &self.state)
+            .accept_in_step(self.time, &self.state, &step)
             .map_err(|source| SolverError::System {
                 t: self.time,
                 source,

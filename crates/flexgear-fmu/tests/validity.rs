@@ -199,6 +199,19 @@ fn largest_root_stress_from_straight_legs() -> f64 {
 /// many steps (and peaks near 2, the trial's 1.88).
 fn yielding_session(yield_strength: f64) -> Session {
     let s = Session::new();
+    set_yielding(&s, yield_strength);
+    assert_eq!(s.setup(None, 0.0, None), fmi2Status::Ok);
+    assert_eq!(s.enter(), fmi2Status::Ok);
+    assert_eq!(
+        s.exit(),
+        fmi2Status::Ok,
+        "straight legs: no stress at the start"
+    );
+    s
+}
+
+/// Straight legs and `yield_strength`, set before initialization.
+fn set_yielding(s: &Session, yield_strength: f64) {
     for r in [
         vr::INIT_LEG_R_Q1,
         vr::INIT_LEG_R_Q2,
@@ -211,14 +224,6 @@ fn yielding_session(yield_strength: f64) -> Session {
         s.set_real(vr::LEG_YIELD_STRENGTH, yield_strength),
         fmi2Status::Ok
     );
-    assert_eq!(s.setup(None, 0.0, None), fmi2Status::Ok);
-    assert_eq!(s.enter(), fmi2Status::Ok);
-    assert_eq!(
-        s.exit(),
-        fmi2Status::Ok,
-        "straight legs: no stress at the start"
-    );
-    s
 }
 
 /// Runs 3 s; returns how many steps ended with each leg past yield, and
@@ -276,18 +281,7 @@ fn a_yielding_leg_is_warned_once_per_leg_and_reset_rearms_it() {
     // restores the start values).
     assert_eq!(s.reset(), fmi2Status::Ok);
     assert_eq!(warnings_of(&s), []);
-    for r in [
-        vr::INIT_LEG_R_Q1,
-        vr::INIT_LEG_R_Q2,
-        vr::INIT_LEG_L_Q1,
-        vr::INIT_LEG_L_Q2,
-    ] {
-        assert_eq!(s.set_real(r, 0.0), fmi2Status::Ok);
-    }
-    assert_eq!(
-        s.set_real(vr::LEG_YIELD_STRENGTH, yield_strength),
-        fmi2Status::Ok
-    );
+    set_yielding(&s, yield_strength);
     s.initialize();
     let (_, again, _) = run_yielding(&s);
     let messages = |w: &[LogRecord]| w.iter().map(|r| r.message.clone()).collect::<Vec<_>>();
