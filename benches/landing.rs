@@ -69,6 +69,49 @@ fn report(label: &str, params: LandingParams, reference_tolerance: Option<f64>) 
     println!();
 }
 
+/// What an importer reads after each communication step.
+#[derive(Clone, Copy)]
+enum Read {
+    /// The roll, from the state.
+    State,
+    /// Every output.
+    Outputs,
+}
+
+/// The landing advanced as an importer steps the FMU: `LANDING` seconds in
+/// `COMMUNICATION_STEP`s (interpolating), reading `read` at each point.
+fn communicate(params: LandingParams, read: Read) -> f64 {
+    let mut sim = LandingSimulation::new(params, 0.0).expect("valid parameters");
+    let steps = (LANDING / COMMUNICATION_STEP).round() as usize;
+    let mut roll = 0.0;
+    for k in 1..=steps {
+        sim.advance_interpolating(k as f64 * COMMUNICATION_STEP)
+            .expect("the landing integrates");
+        roll += match read {
+            Read::State => sim.fuselage().roll,
+            Read::Outputs => sim.outputs().expect("outputs").fuselage.roll,
+        };
+    }
+    roll
+}
+
+/// CPU time of [`communicate`] against [`land`]'s: what the communication
+/// points cost beyond the integration (interpolation, the discrete update,
+/// and what is read).
+fn report_communication(label: &str, params: LandingParams) {
+    let (integrated, _) = min_cpu(REPEATS, || land(black_box(params)));
+    let points = LANDING / COMMUNICATION_STEP;
+    for (read, what) in [(Read::State, "the roll"), (Read::Outputs, "every output")] {
+        let (communicated, _) = min_cpu(REPEATS, || communicate(black_box(params), read));
+        println!(
+            "{label:<34} {:>8.2} ms CPU in {COMMUNICATION_STEP} s steps reading {what}: {:.2} µs a step, {:.2} µs of it at the points",
+            communicated * 1e3,
+            communicated / points * 1e6,
+            (communicated - integrated) / points * 1e6,
+        );
+    }
+}
+
 /// Steps and right-hand sides per phase, advanced as the FMU advances
 /// (interpolating: the integrator runs past the communication points while
 /// nothing changes), attributed at the communication points: free flight (no foot on the deck), contact with both contacts
@@ -132,6 +175,7 @@ fn main() {
             None,
         );
     }
+    report_communication("default landing (PRB 3R)", LandingParams::default());
     phases("default landing (PRB 3R)", LandingParams::default());
     phases("uniform chain, N = 10", uniform(10));
 }

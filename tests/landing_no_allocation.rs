@@ -34,7 +34,7 @@ fn rhs_and_outputs_allocate_nothing() {
             let t = k as f64 * 1e-4;
             plant.rhs(t, &y, &mut dy).unwrap();
             checksum += dy[1] + plant.outputs(t, &y).unwrap().energy_total;
-            plant.accept(t, &y).unwrap();
+            plant.accept(t, &y);
         }
         let after = allocations();
         assert!(checksum.is_finite());

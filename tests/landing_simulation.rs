@@ -243,8 +243,8 @@ fn loop_engages_at_touchdown_with_a_ramp_or_at_the_start() {
         &p.controller,
         plant.controller.gear_inertia,
         &Desired::default(),
-        o.roll,
-        o.roll_rate,
+        o.fuselage.roll,
+        o.fuselage.roll_rate,
     );
     assert!(law.torque.abs() > 1.0);
     assert!((o.control_torque - 0.5 * law.torque).abs() < 1e-9 * law.torque.abs());
@@ -271,7 +271,7 @@ fn slide_on_held_deck(roll: f64, mu: (f64, f64)) -> (f64, f64, bool) {
         value: roll,
         ..Signal::default()
     };
-    sim.reinitialize().unwrap();
+    sim.reinitialize();
     let midpoint =
         |o: &LandingOutputs| (o.feet[0].deck_coordinate + o.feet[1].deck_coordinate) / 2.0;
     sim.advance_to(0.5).unwrap();
@@ -343,7 +343,7 @@ fn rolling_deck(enabled: bool) -> (f64, f64) {
         sim.advance_to(t + step).unwrap();
         let o = sim.outputs().unwrap();
         if t >= 2.0 {
-            worst = worst.max(o.roll.abs());
+            worst = worst.max(o.fuselage.roll.abs());
         }
         stress = stress.max(o.legs.iter().map(|l| l.stress_ratio).fold(0.0, f64::max));
     }

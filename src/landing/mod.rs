@@ -46,7 +46,7 @@ pub mod start;
 
 pub use inputs::LandingInputs;
 pub use metrics::LandingMetrics;
-pub use outputs::LandingOutputs;
+pub use outputs::{FuselageMotion, LandingOutputs};
 pub use params::LandingParams;
 pub use plant::{LandingError, LandingPlant};
 pub use simulation::{LandingSimulation, LandingSnapshot};

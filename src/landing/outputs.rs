@@ -25,7 +25,7 @@
 
 use super::kinematics::{cross, ROLL, X, Y};
 use super::metrics::Sample;
-use super::plant::{LandingError, LandingPlant};
+use super::plant::{LandingError, LandingPlant, Layout};
 use nalgebra::{Rotation2, Vector2};
 
 /// `footR.*` / `footL.*`.
@@ -63,12 +63,9 @@ pub struct LegOutputs {
     pub tip_deflection: f64,
 }
 
-/// Every output at one instant (the landing metrics, held over the run,
-/// are in [`crate::landing::metrics::LandingMetrics`]).
+/// The fuselage's coordinates and rates: the outputs read off the state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct LandingOutputs {
-    /// \[s\].
-    pub time: f64,
+pub struct FuselageMotion {
     /// `fuselage.x` \[m\].
     pub x: f64,
     /// `fuselage.y` \[m\].
@@ -81,6 +78,31 @@ pub struct LandingOutputs {
     pub y_rate: f64,
     /// `fuselage.rollRate` \[rad/s\].
     pub roll_rate: f64,
+}
+
+impl FuselageMotion {
+    /// Read off the state `y` of a plant of `layout`.
+    pub fn of(y: &[f64], layout: Layout) -> Self {
+        let rates = &y[layout.qd()];
+        FuselageMotion {
+            x: y[X],
+            y: y[Y],
+            roll: y[ROLL],
+            x_rate: rates[X],
+            y_rate: rates[Y],
+            roll_rate: rates[ROLL],
+        }
+    }
+}
+
+/// Every output at one instant (the landing metrics, held over the run,
+/// are in [`crate::landing::metrics::LandingMetrics`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LandingOutputs {
+    /// \[s\].
+    pub time: f64,
+    /// `fuselage.x`, ..., `fuselage.rollRate`.
+    pub fuselage: FuselageMotion,
     /// Right, left: `footR.*`, `footL.*`.
     pub feet: [FootOutputs; 2],
     /// Right, left: `legR.*`, `legL.*`.
@@ -157,10 +179,10 @@ impl LandingPlant {
     }
 
     /// What the landing metrics read at `(t, y)`.
-    pub fn sample(&mut self, t: f64, y: &[f64]) -> Result<Sample, LandingError> {
-        self.evaluate(t, y)?;
+    pub fn sample(&mut self, t: f64, y: &[f64]) -> Sample {
+        self.observe(t, y);
         let e = *self.evaluation();
-        Ok(Sample {
+        Sample {
             time: t,
             in_contact: e.feet.map(|f| f.in_contact()),
             deck_coordinates: e.feet.map(|f| e.deck.along(&f.point)),
@@ -169,7 +191,7 @@ impl LandingPlant {
             roll_error: e.levelling.error,
             roll_relative_to_deck: y[ROLL] - e.deck.roll,
             deck_clearance: self.deck_clearance(y),
-        })
+        }
     }
 
     /// `fuselage.deckClearance` at state `y` for the deck of the last
@@ -256,12 +278,7 @@ impl LandingPlant {
         }
         LandingOutputs {
             time: t,
-            x: y[X],
-            y: y[Y],
-            roll: y[ROLL],
-            x_rate: y[layout.coordinates + X],
-            y_rate: y[layout.coordinates + Y],
-            roll_rate: y[layout.coordinates + ROLL],
+            fuselage: FuselageMotion::of(y, layout),
             feet,
             legs,
             roll_relative_to_deck: y[ROLL] - e.deck.roll,

@@ -121,6 +121,12 @@ pub struct Evaluation {
     pub tip_moment: f64,
     /// `T` \[N\].
     pub thrust: f64,
+    /// `T A(θ) ŷ` \[N\].
+    pub thrust_force: Vector2<f64>,
+    /// The lateral force input `F_x` \[N\].
+    pub lateral_force: f64,
+    /// The vehicle torque input \[N·m\].
+    pub vehicle_torque: f64,
     /// `Ė_diss` \[W\].
     pub dissipation: f64,
     /// `Ė_in` \[W\].
@@ -321,13 +327,22 @@ impl LandingPlant {
         ]
     }
 
-    /// The kinematics, contacts, command, wrenches and `Q` at `(t, y)`, and
-    /// `M` there. With `accelerations`, the bodies move with `q̈ = a`
-    /// instead of `q̈ = 0` (their d'Alembert forces and couples then hold
-    /// `-M a`) and `M` is left as it was.
-    fn assemble(&mut self, t: f64, y: &[f64], accelerations: Option<&[f64]>) {
+    /// The bodies at `y` (with `q̈ = 0`) and what acts on them there:
+    /// the deck, the contacts, the command, the thrust and the powers,
+    /// into [`LandingPlant::evaluation`]. Everything of
+    /// [`LandingPlant::evaluate`] but the wrenches, `M` and the solve, at a
+    /// fraction of its cost: what the landing metrics sample at every
+    /// communication point. `M`, `Q` and the linearization held at the
+    /// last evaluation are left as they were.
+    pub fn observe(&mut self, t: f64, y: &[f64]) {
+        self.move_bodies(y, None);
+        self.evaluation = self.loads(t, y);
+    }
+
+    /// The deck, contacts, command, thrust and powers at `(t, y)` for the
+    /// bodies where the last [`LandingPlant::move_bodies`] left them.
+    fn loads(&self, t: f64, y: &[f64]) -> Evaluation {
         let layout = self.layout;
-        self.move_bodies(y, accelerations);
         let (q, qd) = (&y[layout.q()], &y[layout.qd()]);
         let p = &self.params;
         let centre = Vector2::new(q[X], q[Y]);
@@ -352,46 +367,28 @@ impl LandingPlant {
         let thrust_force = thrust * (self.kinematics.attitude() * Vector2::y());
         let lateral_force = self.inputs.lateral_force.at(t);
         let vehicle_torque = self.inputs.torque.at(t);
-
-        let dynamics = &mut self.dynamics;
-        for (b, body) in self.kinematics.bodies.iter().enumerate() {
-            dynamics.forces[b] =
-                -body.mass * (body.centre.acceleration + Vector2::new(0.0, p.gravity));
-            dynamics.torques[b] = -body.inertia * body.angular_acceleration;
-        }
-        dynamics.forces[0] += thrust_force + Vector2::new(lateral_force, 0.0);
-        dynamics.torques[0] += vehicle_torque - 2.0 * tip_moment;
-        let n_joints = self.chain.joints();
-        for (leg, foot) in feet.iter().enumerate() {
-            dynamics.torques[self.kinematics.body(leg, n_joints - 1)] += tip_moment;
-            dynamics.forces[self.kinematics.body(leg, n_joints)] += foot.force;
-        }
-        dynamics.assemble_generalized_forces(&self.kinematics);
         let mut leg_dissipation = [0.0; 2];
         let mut leg_input_power = [0.0; 2];
         for leg in 0..2 {
             let mut belt_rate = 0.0;
-            for j in 0..n_joints {
-                let k = self.kinematics.coordinate(leg, j);
-                let (c, rate) = (self.chain.damping[j], qd[k]);
-                dynamics.generalized[k] -= self.chain.stiffness[j] * q[k] + c * rate;
-                leg_dissipation[leg] += c * rate * rate;
+            for j in 0..self.chain.joints() {
+                let rate = qd[self.kinematics.coordinate(leg, j)];
+                leg_dissipation[leg] += self.chain.damping[j] * rate * rate;
                 belt_rate += rate;
             }
             leg_dissipation[leg] += feet[leg].dissipation;
             leg_input_power[leg] = tip_moment * belt_rate + feet[leg].deck_power;
         }
-        if accelerations.is_none() {
-            self.linearization.forget();
-            dynamics.assemble_mass_matrix(&self.kinematics);
-        }
         let velocity = Vector2::new(qd[X], qd[Y]);
-        self.evaluation = Evaluation {
+        Evaluation {
             deck,
             feet,
             levelling,
             tip_moment,
             thrust,
+            thrust_force,
+            lateral_force,
+            vehicle_torque,
             dissipation: leg_dissipation[0] + leg_dissipation[1],
             input_power: thrust_force.dot(&velocity)
                 + lateral_force * qd[X]
@@ -400,7 +397,46 @@ impl LandingPlant {
                 + leg_input_power[1],
             leg_dissipation,
             leg_input_power,
-        };
+        }
+    }
+
+    /// The kinematics, contacts, command, wrenches and `Q` at `(t, y)`, and
+    /// `M` there. With `accelerations`, the bodies move with `q̈ = a`
+    /// instead of `q̈ = 0` (their d'Alembert forces and couples then hold
+    /// `-M a`) and `M` is left as it was.
+    fn assemble(&mut self, t: f64, y: &[f64], accelerations: Option<&[f64]>) {
+        let layout = self.layout;
+        self.move_bodies(y, accelerations);
+        let e = self.loads(t, y);
+        self.evaluation = e;
+        let q = &y[layout.q()];
+        let qd = &y[layout.qd()];
+        let gravity = self.params.gravity;
+        let dynamics = &mut self.dynamics;
+        for (b, body) in self.kinematics.bodies.iter().enumerate() {
+            dynamics.forces[b] =
+                -body.mass * (body.centre.acceleration + Vector2::new(0.0, gravity));
+            dynamics.torques[b] = -body.inertia * body.angular_acceleration;
+        }
+        dynamics.forces[0] += e.thrust_force + Vector2::new(e.lateral_force, 0.0);
+        dynamics.torques[0] += e.vehicle_torque - 2.0 * e.tip_moment;
+        let n_joints = self.chain.joints();
+        for (leg, foot) in e.feet.iter().enumerate() {
+            dynamics.torques[self.kinematics.body(leg, n_joints - 1)] += e.tip_moment;
+            dynamics.forces[self.kinematics.body(leg, n_joints)] += foot.force;
+        }
+        dynamics.assemble_generalized_forces(&self.kinematics);
+        for leg in 0..2 {
+            for j in 0..n_joints {
+                let k = self.kinematics.coordinate(leg, j);
+                dynamics.generalized[k] -=
+                    self.chain.stiffness[j] * q[k] + self.chain.damping[j] * qd[k];
+            }
+        }
+        if accelerations.is_none() {
+            self.linearization.forget();
+            dynamics.assemble_mass_matrix(&self.kinematics);
+        }
     }
 }
 
@@ -408,8 +444,8 @@ impl LandingPlant {
     /// Updates the discrete states at the start `(t, y)`: the landing
     /// metrics, and the engage time when a foot is already on the deck
     /// and `controller.engage = 1`.
-    pub fn accept(&mut self, t: f64, y: &[f64]) -> Result<(), LandingError> {
-        self.update_discrete(t, y, None)
+    pub fn accept(&mut self, t: f64, y: &[f64]) {
+        self.update_discrete(t, y, None);
     }
 
     /// The same at a point `(t, y)` inside or at the end of the accepted
@@ -420,23 +456,14 @@ impl LandingPlant {
     /// in contact, and a loop that engages at touchdown ramps from that time
     /// (the step that found it, microseconds long at a touchdown, was
     /// integrated without the loop).
-    pub fn accept_in_step(
-        &mut self,
-        t: f64,
-        y: &[f64],
-        step: &AcceptedStep<'_>,
-    ) -> Result<(), LandingError> {
-        self.update_discrete(t, y, Some(step))
+    pub fn accept_in_step(&mut self, t: f64, y: &[f64], step: &AcceptedStep<'_>) {
+        self.update_discrete(t, y, Some(step));
     }
 
-    fn update_discrete(
-        &mut self,
-        t: f64,
-        y: &[f64],
-        step: Option<&AcceptedStep<'_>>,
-    ) -> Result<(), LandingError> {
+    /// Both leave the plant observed at `(t, y)` ([`LandingPlant::observe`]).
+    fn update_discrete(&mut self, t: f64, y: &[f64], step: Option<&AcceptedStep<'_>>) {
         let airborne = !self.metrics.touched_down();
-        let sample = self.sample(t, y)?;
+        let sample = self.sample(t, y);
         self.metrics.update(&sample);
         if let Some(step) = step.filter(|_| airborne && self.metrics.touched_down()) {
             let mut scratch = std::mem::take(&mut self.crossing_scratch);
@@ -445,9 +472,9 @@ impl LandingPlant {
             if let Some(touchdown) = touchdown.filter(|&time| time <= t) {
                 self.metrics.touchdown_time = touchdown;
             }
-            // The search moved the bodies: the plant is left evaluated at
+            // The search moved the bodies: the plant is left observed at
             // `(t, y)`, as the sample left it.
-            self.evaluate(t, y)?;
+            self.observe(t, y);
         }
         if self.engaged_at.is_none()
             && self.params.activation.engage == Engage::AtTouchdown
@@ -455,7 +482,6 @@ impl LandingPlant {
         {
             self.engaged_at = Some(self.metrics.touchdown_time);
         }
-        Ok(())
     }
 
     /// The gap of the lower foot to the deck at `(t, y)` \[m\] (negative
@@ -561,6 +587,7 @@ impl StiffSystem for LandingPlant {
         if step.t > self.discrete_until {
             return Ok(());
         }
-        self.accept_in_step(step.t, step.y, step)
+        self.accept_in_step(step.t, step.y, step);
+        Ok(())
     }
 }

@@ -31,7 +31,7 @@
 
 use super::inputs::LandingInputs;
 use super::metrics::LandingMetrics;
-use super::outputs::LandingOutputs;
+use super::outputs::{FuselageMotion, LandingOutputs};
 use super::params::{Engage, LandingParams, ReferenceParams};
 use super::plant::{LandingError, LandingPlant};
 use crate::model::params::{ControllerParams, ParamError, SolverParams};
@@ -93,12 +93,14 @@ pub struct LandingSimulation {
     ahead: Option<f64>,
     /// The reported state while ahead (allocated once).
     reported: Vec<f64>,
-    /// The plant's last evaluation is of the reported point, with the
-    /// inputs, parameters and engage time in force: the discrete update
-    /// there evaluated it, and [`LandingSimulation::outputs`] reads it
-    /// instead of evaluating the same point again (an importer reading
-    /// outputs after every step pays for one evaluation, not two).
-    evaluated_at_report: bool,
+    /// The plant's last evaluation is of the current point, with the
+    /// inputs, parameters and engage time in force:
+    /// [`LandingSimulation::outputs`] made it and reads it again instead of
+    /// evaluating the same point twice. (The discrete update at a
+    /// communication point only observes the plant, which costs a fraction
+    /// of an evaluation: an importer that reads no output that needs one
+    /// pays for none.)
+    outputs_evaluated: bool,
 }
 
 /// The integrator's settings from `solver.*`.
@@ -135,9 +137,9 @@ impl LandingSimulation {
             integrator,
             conditions: None,
             ahead: None,
-            evaluated_at_report: false,
+            outputs_evaluated: false,
         };
-        simulation.reinitialize()?;
+        simulation.reinitialize();
         Ok(simulation)
     }
 
@@ -145,7 +147,7 @@ impl LandingSimulation {
     /// (FMI initialization mode: inputs set before the model starts):
     /// the start state, fresh metrics, the engage time for
     /// `controller.engage = 0`, and a fresh integrator memory.
-    pub fn reinitialize(&mut self) -> Result<(), LandingError> {
+    pub fn reinitialize(&mut self) {
         let t = self.time();
         self.time = t;
         self.ahead = None;
@@ -157,8 +159,8 @@ impl LandingSimulation {
             Engage::AtTouchdown => None,
         };
         self.integrator.restore(StepMemory::default());
-        self.evaluated_at_report = false;
-        self.plant.accept(t, &self.state)
+        self.outputs_evaluated = false;
+        self.plant.accept(t, &self.state);
     }
 
     /// Rebuilds a simulation from a [`LandingSnapshot`]; it continues bit
@@ -178,7 +180,7 @@ impl LandingSimulation {
             integrator,
             conditions: snapshot.conditions,
             ahead: None,
-            evaluated_at_report: false,
+            outputs_evaluated: false,
         };
         if let Some((ahead, step)) = snapshot.ahead {
             let fits = step.t == simulation.time
@@ -241,13 +243,19 @@ impl LandingSimulation {
         }
     }
 
+    /// The fuselage's coordinates and rates at the current point, read off
+    /// the state.
+    pub fn fuselage(&self) -> FuselageMotion {
+        FuselageMotion::of(self.state(), self.plant.layout)
+    }
+
     pub fn inputs(&self) -> &LandingInputs {
         &self.plant.inputs
     }
 
     /// The inputs may change between advances (`Signal::set`, `Signal::continue_with_derivative`).
     pub fn inputs_mut(&mut self) -> &mut LandingInputs {
-        self.evaluated_at_report = false;
+        self.outputs_evaluated = false;
         &mut self.plant.inputs
     }
 
@@ -269,7 +277,7 @@ impl LandingSimulation {
     /// New controller gains (tunable between advances).
     pub fn set_controller(&mut self, gains: ControllerParams) -> Result<(), ParamError> {
         gains.validate()?;
-        self.evaluated_at_report = false;
+        self.outputs_evaluated = false;
         self.plant.params.controller = gains;
         self.plant.controller.gains = gains;
         Ok(())
@@ -286,7 +294,7 @@ impl LandingSimulation {
         let mut params = self.plant.params;
         params.reference = reference;
         params.validate()?;
-        self.evaluated_at_report = false;
+        self.outputs_evaluated = false;
         self.plant.params.reference = reference;
         self.plant.controller.reference = reference;
         Ok(())
@@ -307,7 +315,7 @@ impl LandingSimulation {
     pub fn advance_to(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
         self.check_end(end)?;
         self.restart_at_report();
-        self.evaluated_at_report = false;
+        self.outputs_evaluated = false;
         self.integrator
             .advance_to(&mut self.plant, &mut self.time, &mut self.state, end)
     }
@@ -319,7 +327,7 @@ impl LandingSimulation {
     /// state stays at the last accepted time, reported there.
     pub fn advance_interpolating(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
         self.check_end(end)?;
-        self.evaluated_at_report = false;
+        self.outputs_evaluated = false;
         let conditions = Conditions {
             inputs: self.plant.inputs,
             params: self.plant.params,
@@ -333,11 +341,12 @@ impl LandingSimulation {
         }
         if self.ahead.is_some() {
             if end < self.time {
-                return self.report(end);
+                self.report(end);
+                return Ok(());
             }
             // The step's end is reached: its discrete update is due.
             self.ahead = None;
-            self.accept_at_point()?;
+            self.accept_at_point();
         }
         self.plant.discrete_until = end;
         let advanced = self.integrator.advance_to(
@@ -349,11 +358,9 @@ impl LandingSimulation {
         self.plant.discrete_until = f64::INFINITY;
         advanced?;
         if self.time > end {
-            self.ahead = Some(end);
-            self.report(end)
-        } else {
-            Ok(())
+            self.report(end);
         }
+        Ok(())
     }
 
     /// `end` must be finite and not before the reported time.
@@ -377,36 +384,24 @@ impl LandingSimulation {
 
     /// Reports `end` (inside the step ahead, before its end): the state
     /// interpolated there and its discrete update.
-    fn report(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
+    fn report(&mut self, end: f64) {
         self.ahead = Some(end);
         self.interpolate(end);
-        let engaged_at = self.plant.engaged_at;
         let step = self
             .integrator
             .last_step()
             .expect("an integrator ahead has a last step");
-        self.plant
-            .accept_in_step(end, &self.reported, &step)
-            .map_err(|source| SolverError::System { t: end, source })?;
-        // Engaging the loop there changes the control torque the
-        // evaluation computed.
-        self.evaluated_at_report = self.plant.engaged_at == engaged_at;
-        Ok(())
+        self.plant.accept_in_step(end, &self.reported, &step);
     }
 
     /// The discrete update at the integrator's point, the end of the step
     /// the reports were inside.
-    fn accept_at_point(&mut self) -> Result<(), SolverError<LandingError>> {
+    fn accept_at_point(&mut self) {
         let step = self
             .integrator
             .last_step()
             .expect("an integrator ahead has a last step");
-        self.plant
-            .accept_in_step(self.time, &self.state, &step)
-            .map_err(|source| SolverError::System {
-                t: self.time,
-                source,
-            })
+        self.plant.accept_in_step(self.time, &self.state, &step);
     }
 
     /// The state at `time` (inside the last step) into `reported`.
@@ -423,9 +418,9 @@ impl LandingSimulation {
             Some(ahead) => (ahead, &self.reported),
             None => (self.time, &self.state),
         };
-        if !self.evaluated_at_report {
+        if !self.outputs_evaluated {
             self.plant.evaluate(time, state)?;
-            self.evaluated_at_report = true;
+            self.outputs_evaluated = true;
         }
         Ok(self.plant.evaluated_outputs(time, state))
     }

@@ -18,8 +18,8 @@
 //!   instance is used by one thread at a time (FMI 2.0 §2.1.5).
 
 use flexgear::landing::{
-    LandingInputs, LandingMetrics, LandingOutputs, LandingParams, LandingSimulation,
-    LandingSnapshot,
+    FuselageMotion, LandingInputs, LandingMetrics, LandingOutputs, LandingParams,
+    LandingSimulation, LandingSnapshot,
 };
 use flexgear::model::params::ParamError;
 use fmi2_export::fmu_state::{Decoder, Encoder};
@@ -82,7 +82,7 @@ impl FlexGearLandingFmu {
     ) -> Result<LandingSimulation, ModelError> {
         let mut sim = LandingSimulation::new(params, start_time).map_err(error)?;
         *sim.inputs_mut() = inputs;
-        sim.reinitialize().map_err(error)?;
+        sim.reinitialize();
         Ok(sim)
     }
 
@@ -177,6 +177,19 @@ impl FlexGearLandingFmu {
     /// `gear.totalInertia`: the controller's `J` \[kg·m²\].
     pub fn gear_total_inertia(&self) -> Result<f64, ModelError> {
         Ok(self.sim().plant().controller.gear_inertia)
+    }
+
+    /// The `fuselage.*` motion rows, read off the state: they need no
+    /// evaluation of the model, which the rows read through
+    /// [`FlexGearLandingFmu::outputs`] do.
+    pub fn fuselage(&self) -> Result<FuselageMotion, ModelError> {
+        Ok(self.sim().fuselage())
+    }
+
+    /// The `landing.*` rows: the metrics held so far, without an
+    /// evaluation.
+    pub fn metrics(&self) -> Result<LandingMetrics, ModelError> {
+        Ok(*self.sim().metrics())
     }
 
     /// `gear.totalMass` \[kg\].

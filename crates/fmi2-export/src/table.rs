@@ -28,6 +28,8 @@
 //! | `input` | name, description, kind, path | the input signal `path` of the model's inputs |
 //! | `output` | name, description, kind, path | `m.outputs()?.path` |
 //! | `boolean_output` | name, description, path | the same, a `bool` |
+//! | `output_of` | method, name, description, kind, path | `m.method()?.path`: outputs that cost less than all of `outputs()` (read off the state, held values) |
+//! | `boolean_output_of` | method, name, description, path | the same, a `bool` |
 //! | `calculated` | name, description, kind, `fn(&M) -> Result<f64, ModelError>` | computed |
 //!
 //! The generated closures call these methods of the model, which it defines
@@ -169,6 +171,12 @@ macro_rules! __table_variable {
     ($vr:literal, boolean_output($name:literal, $desc:literal, $($path:tt)+)) => {
         $crate::variable::Variable::discrete_output($vr, $name, $desc, $crate::variable::Kind::Boolean)
     };
+    ($vr:literal, output_of($method:ident, $name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
+        $crate::__table_variable!($vr, output($name, $desc, $kind, $($path)+))
+    };
+    ($vr:literal, boolean_output_of($method:ident, $name:literal, $desc:literal, $($path:tt)+)) => {
+        $crate::__table_variable!($vr, boolean_output($name, $desc, $($path)+))
+    };
     ($vr:literal, calculated($name:literal, $desc:literal, $kind:expr, $get:expr)) => {
         $crate::variable::Variable::calculated($vr, $name, $desc, $kind)
     };
@@ -185,7 +193,10 @@ macro_rules! __table_place {
         }
     };
     (@output $model:ty, $Variant:ident, $($path:tt)+) => {
-        $crate::table::Place::$Variant { get: |m: &$model| Ok(m.outputs()?.$($path)+), set: None }
+        $crate::__table_place!(@output_of $model, $Variant, outputs, $($path)+)
+    };
+    (@output_of $model:ty, $Variant:ident, $method:ident, $($path:tt)+) => {
+        $crate::table::Place::$Variant { get: |m: &$model| Ok(m.$method()?.$($path)+), set: None }
     };
     ($model:ty, real_parameter($name:literal, $desc:literal, $var:ident, $kind:expr, $start:expr, $($path:tt)+)) => {
         $crate::__table_place!(@parameter $model, Real, f64, $($path)+)
@@ -231,6 +242,12 @@ macro_rules! __table_place {
     };
     ($model:ty, boolean_output($name:literal, $desc:literal, $($path:tt)+)) => {
         $crate::__table_place!(@output $model, Boolean, $($path)+)
+    };
+    ($model:ty, output_of($method:ident, $name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
+        $crate::__table_place!(@output_of $model, Real, $method, $($path)+)
+    };
+    ($model:ty, boolean_output_of($method:ident, $name:literal, $desc:literal, $($path:tt)+)) => {
+        $crate::__table_place!(@output_of $model, Boolean, $method, $($path)+)
     };
     ($model:ty, calculated($name:literal, $desc:literal, $kind:expr, $get:expr)) => {
         $crate::table::Place::Real { get: $get, set: None }
