@@ -11,7 +11,10 @@ interleaved repeats, in two ways:
 
 It prints the median wall and CPU times and the FlexGear/Baseline ratios (target of issue 3:
 simulate_fmu ratio <= 1.25), and FlexGearLanding's time per step against Baseline's per-step
-floor, the doStep loop (target: within 1.5 times). It is a benchmark: it never fails on timing.
+floor, the doStep loop (target: within 1.5 times). The output recorded is each FMU's first
+(FlexGearLanding's `fuselage.x`, read off the state); a last line gives FlexGearLanding's doStep
+loop reading `footR.normalForce` instead, an output that needs an evaluation of the model. It is a
+benchmark: it never fails on timing.
 
     .venv/bin/python tests/python/bench_fmpy.py [--repeats 5] [--stop-time 20] [--landing-stop-time 5] [--step 0.001]
 """
@@ -31,6 +34,8 @@ from fmpy import simulate_fmu  # noqa: E402
 from fmu_harness import Fmu, grid, locate_fmu  # noqa: E402
 
 TARGET_RATIO = 1.25
+#: A FlexGearLanding output that needs an evaluation of the model (the first output needs none).
+EVALUATED_OUTPUT = "footR.normalForce"
 LANDING_TARGET_RATIO = 1.5
 MODELS = ("Baseline", "FlexGear", "FlexGearLanding")
 
@@ -54,9 +59,9 @@ def simulate(fmu: Fmu, stop: float, step: float):
     return run
 
 
-def do_step_loop(fmu: Fmu, stop: float, step: float):
+def do_step_loop(fmu: Fmu, stop: float, step: float, name: str | None = None):
     points = grid(0.0, stop, step)
-    name = fmu.outputs()[0]
+    name = name or fmu.outputs()[0]
 
     def run():
         with fmu.instance() as inst:
@@ -101,12 +106,18 @@ def main() -> int:
         (lw, lc), (bw, bc) = per_step[mode, "FlexGearLanding"], per_step[mode, "Baseline"]
         print(f"  {mode:13s} per-step ratio FlexGearLanding/Baseline: wall {lw / bw:.3f}, cpu {lc / bc:.3f}")
     floor_wall, floor_cpu = per_step["doStep loop", "Baseline"]
+    evaluated = do_step_loop(fmus["FlexGearLanding"], stops["FlexGearLanding"], args.step, EVALUATED_OUTPUT)
+    samples = [timed(evaluated) for _ in range(args.repeats)]
+    evaluated_wall, evaluated_cpu = (statistics.median(s) / steps["FlexGearLanding"] for s in zip(*samples))
     for mode in ("simulate_fmu", "doStep loop"):
         wall, cpu = per_step[mode, "FlexGearLanding"]
         verdict = "within" if wall / floor_wall <= LANDING_TARGET_RATIO else "ABOVE"
         print(f"  FlexGearLanding {mode} per step / Baseline's doStep-loop floor "
               f"({1e6 * floor_wall:.2f} µs wall, {1e6 * floor_cpu:.2f} µs cpu a step): wall {wall / floor_wall:.2f}, "
               f"cpu {cpu / floor_cpu:.2f} ({verdict} the {LANDING_TARGET_RATIO} target)")  # fmt: skip
+    print(f"  FlexGearLanding doStep loop reading {EVALUATED_OUTPUT} per step / the same floor: "
+          f"wall {evaluated_wall / floor_wall:.2f}, cpu {evaluated_cpu / floor_cpu:.2f} "
+          f"({1e6 * evaluated_wall:.2f} µs a step)")  # fmt: skip
     return 0
 
 
