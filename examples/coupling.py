@@ -13,6 +13,7 @@ from __future__ import annotations
 import collections
 import csv
 import dataclasses
+import decimal
 import math
 import os
 import sys
@@ -223,23 +224,44 @@ class RecordedColumns:
         return self.column(name).display(self.series[name])
 
 
-def write_csv(path: str | os.PathLike, time: np.ndarray, columns: Sequence[Column], series: dict[str, np.ndarray]) -> Path:
+#: Most decimals a grid time is rounded to: a step with more has no short decimal form (1/3 s).
+MOST_GRID_DECIMALS = 12
+
+
+def _decimals(x: float) -> int:
+    """The digits after the decimal point of x's shortest text (0.025: 3, 1e-07: 7, 10.0: 1)."""
+    return max(0, -decimal.Decimal(repr(float(x))).as_tuple().exponent)
+
+
+def grid_time_text(t: float, step_size: float, stop_time: float) -> str:
+    """A communication point k·h (or the stop time) as CSV text: rounded to the decimals the step
+    and the stop time are written with, so that 9 × 0.001 reads 0.009, not the binary
+    0.009000000000000001; rounding moves it by an ulp or so. A step without a short decimal form
+    leaves the time as it is."""
+    digits = max(_decimals(step_size), _decimals(stop_time))
+    return repr(round(float(t), digits) if digits <= MOST_GRID_DECIMALS else float(t))
+
+
+def write_csv(
+    path: str | os.PathLike, time: np.ndarray, step_size: float, columns: Sequence[Column], series: dict[str, np.ndarray]
+) -> Path:
     """Write the run as CSV: a header row of variable names (`time`, then each FMU's names as
     they are in its modelDescription), a second row of their units (SI, from the
     modelDescription; empty for Integers, Booleans and dimensionless variables without a unit),
-    then one row per communication point. Reals are written in full precision (the shortest text
-    that reads back to the same float), Integers and Booleans as integers."""
+    then one row per communication point of the grid of `step_size` (`grid_time_text`). Reals are
+    written in full precision (the shortest text that reads back to the same float), Integers and
+    Booleans as integers."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    columns = [TIME_COLUMN, *columns]
-    data = [time, *(series[c.name] for c in columns[1:])]
     as_int = [c.type != "Real" for c in columns]
+    data = [series[c.name] for c in columns]
     with path.open("w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow([c.name for c in columns])
-        writer.writerow([c.unit for c in columns])
-        for k in range(len(time)):
-            writer.writerow([int(d[k]) if i else repr(float(d[k])) for d, i in zip(data, as_int)])
+        writer.writerow([TIME_COLUMN.name, *(c.name for c in columns)])
+        writer.writerow([TIME_COLUMN.unit, *(c.unit for c in columns)])
+        for k, t in enumerate(time):
+            values = (int(d[k]) if i else repr(float(d[k])) for d, i in zip(data, as_int))
+            writer.writerow([grid_time_text(t, step_size, time[-1]), *values])
     return path
 
 

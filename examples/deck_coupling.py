@@ -714,7 +714,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return fail(parser, e)
     print(run.description)
     print_peaks(run.peaks(args.settle), sys.stdout)
-    print(f"wrote {write_csv(args.csv, run.time, run.columns, run.series)}")
+    print(f"wrote {write_csv(args.csv, run.time, args.step, run.columns, run.series)}")
     if not args.no_plot:
         print(f"wrote {plot_coupling(run, args.plot, args.settle)}")
     return 0

@@ -388,7 +388,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     print_metrics(run)
     print("sampled at the communication points (the FMU's landing.* maxima are over its internal steps):")
     print_peaks(run.peaks(args.settle), sys.stdout)
-    print(f"wrote {write_csv(args.csv, run.time, run.columns, run.series)}")
+    print(f"wrote {write_csv(args.csv, run.time, args.step, run.columns, run.series)}")
     if not args.no_plot:
         print(f"wrote {plot_landing(run, args.plot, run.settled_from(args.settle))}")
     if args.picture or args.animate:

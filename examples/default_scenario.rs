@@ -14,7 +14,7 @@ use flexgear::model::Params;
 use flexgear::simulation::Simulation;
 use std::process::ExitCode;
 
-// The CSV header format shared with build-fmu's `*-default.csv`.
+// The CSV header and number formats shared with build-fmu's `*-default.csv`.
 use plot_style::labels;
 
 const STOP_TIME: f64 = 20.0;
@@ -95,10 +95,10 @@ fn run() -> Result<(), String> {
                 .map_err(|e| e.to_string())?;
         }
         let o = sim.outputs().map_err(|e| e.to_string())?;
-        let mut row = sim.time().to_string();
+        let mut row = labels::grid_time(sim.time(), 0.0, interval);
         for (_, _, value) in &COLUMNS {
             row.push(',');
-            row.push_str(&value(&o).to_string());
+            row.push_str(&labels::csv_number(value(&o)));
         }
         println!("{row}");
     }

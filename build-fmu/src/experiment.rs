@@ -4,11 +4,9 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use fmi2_describe::model_description::format_real;
-
 use crate::importer::{DisplayUnit, Fmu, VariableType};
 use crate::registry::{Measure, Summary};
-use plot_style::labels::column_header;
+use plot_style::labels::{column_header, csv_number, grid_time};
 
 /// Samples of some real outputs at the communication points.
 #[derive(Debug, PartialEq)]
@@ -182,10 +180,11 @@ fn step_count(start: f64, stop: f64, step: f64) -> Result<usize, String> {
 }
 
 impl Recording {
-    /// The CSV: a `time [s]` column, then one per variable headed
+    /// The CSV: a `time [s]` column (the points of `schedule`, as
+    /// [`grid_time`] writes them), then one per variable headed
     /// [`column_header`]`(name, unit)`, values in the FMU's units as
-    /// shortest round-trip numbers.
-    pub fn to_csv(&self) -> String {
+    /// shortest round-trip numbers ([`csv_number`]).
+    pub fn to_csv(&self, schedule: &Schedule) -> String {
         let mut csv = column_header("time", "s");
         for (name, unit) in self.names.iter().zip(&self.units) {
             csv.push(',');
@@ -193,10 +192,10 @@ impl Recording {
         }
         csv.push('\n');
         for (t, row) in self.time.iter().zip(&self.values) {
-            csv.push_str(&number(*t));
+            csv.push_str(&grid_time(*t, schedule.start, schedule.step));
             for x in row {
                 csv.push(',');
-                csv.push_str(&number(*x));
+                csv.push_str(&csv_number(*x));
             }
             csv.push('\n');
         }
@@ -255,12 +254,6 @@ impl Recording {
     }
 }
 
-/// A CSV number: as in the model description; non-finite values as Rust
-/// prints them (`NaN`, `inf`), which spreadsheet and pandas readers accept.
-fn number(x: f64) -> String {
-    format_real(x).unwrap_or_else(|| x.to_string())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -282,9 +275,23 @@ mod tests {
     #[test]
     fn csv_has_a_header_and_one_row_per_sample() {
         assert_eq!(
-            recording().to_csv(),
+            recording().to_csv(&schedule(None, Some(1.5), Some(0.5), None).unwrap()),
             "time [s],a [rad],b\n0,9,0\n0.5,-7,0.1\n1,2,-3\n1.5,1e-8,0.2\n"
         );
+    }
+
+    /// The time column reads as the grid, not as the binary `k·h`.
+    #[test]
+    fn csv_times_are_the_grid_points() {
+        let grid = schedule(None, Some(0.02), Some(0.001), None).unwrap();
+        let r = Recording {
+            names: vec!["a".into()],
+            units: vec![String::new()],
+            time: vec![grid.point(9), grid.point(13)],
+            values: vec![vec![0.0], vec![0.0]],
+        };
+        assert_eq!(grid.point(9).to_string(), "0.009000000000000001");
+        assert_eq!(r.to_csv(&grid), "time [s],a\n0.009,0\n0.013,0\n");
     }
 
     #[test]

@@ -198,7 +198,7 @@ fn pack(fmu: &FmuSource, published: &Path, so: &Path, out_dir: &Path) -> Result<
 fn smoke_run(id: &str, fmu: &Path, plan: &ExperimentPlan, out_dir: &Path) -> Result<(), String> {
     let run = experiment::run_default_experiment(fmu, plan.recorded)?;
     let csv_path = out_dir.join(format!("{id}-default.csv"));
-    write_file(&csv_path, run.recording.to_csv().as_bytes())?;
+    write_file(&csv_path, run.recording.to_csv(&run.schedule).as_bytes())?;
     let svg_path = out_dir.join(format!("{id}-default.svg"));
     let title = plot_title(id, plan, &run.schedule);
     let svg = plot::plot_svg(
@@ -379,7 +379,7 @@ mod tests {
         let run = experiment::run_default_experiment(&path, plan.recorded).unwrap();
         // The CSV's columns: the FMU's variable names with the FMU's units.
         assert_eq!(
-            run.recording.to_csv().lines().next(),
+            run.recording.to_csv(&run.schedule).lines().next(),
             Some("time [s],x [1],der(x) [1/s]")
         );
         assert_eq!(run.steps, 20_000);

@@ -39,7 +39,7 @@ sys.path.insert(0, str(EXAMPLES))
 
 import deck_coupling  # noqa: E402
 import deck_landing  # noqa: E402
-from coupling import communication_points  # noqa: E402
+from coupling import communication_points, grid_time_text  # noqa: E402
 from deck_coupling import ParameterError, model_description, route_parameters, run_master  # noqa: E402
 
 # A child run of an example: importing fmpy and numpy, extracting two FMUs and a short run take
@@ -130,6 +130,24 @@ def test_landing_with_an_odd_step_reaches_the_stop_time(tmp_path, landing_path, 
     names, _, values = read_csv(tmp_path / "run.csv")
     time = values[:, names.index("time")]
     assert time[-1] == 0.5 and len(time) == 9  # 0, 0.07, ..., 0.49, 0.5
+    # The time column is the grid as written (3 · 0.07 is 0.21000000000000002 in binary).
+    with (tmp_path / "run.csv").open() as f:
+        written = [row[0] for row in csv.reader(f)][2:]
+    assert written == ["0.0", "0.07", "0.14", "0.21", "0.28", "0.35", "0.42", "0.49", "0.5"]
+
+
+@pytest.mark.parametrize(
+    ("t", "step", "stop", "text"),
+    [
+        (9 * 0.001, 0.001, 5.0, "0.009"),
+        (1990 * 0.01, 0.01, 20.0, "19.9"),
+        (3 * 0.07, 0.07, 0.5, "0.21"),
+        (1.05, 0.3, 1.05, "1.05"),  # a shortened last step keeps the stop time's decimals
+        (2 / 3, 1 / 3, 1.0, repr(2 / 3)),  # no short decimal form: unchanged
+    ],
+)
+def test_grid_times_are_written_as_the_grid(t, step, stop, text):
+    assert grid_time_text(t, step, stop) == text
 
 
 @pytest.mark.parametrize("script", ["deck_coupling.py", "deck_landing.py"])

@@ -1,11 +1,14 @@
-//! Plot tick labels and CSV column headers.
+//! Plot tick labels, CSV column headers and CSV numbers.
 //!
 //! A tick label carries as many decimals as the tick step needs and no more,
 //! and never reads `-0` (a tick at a rounding error below zero prints `0`).
 //!
 //! A CSV column is headed `name [unit]`: the FMU's variable name as
 //! `modelDescription.xml` spells it and the FMU unit its values are in
-//! ([`column_header`]).
+//! ([`column_header`]), its values are shortest round-trip numbers
+//! ([`csv_number`]), and its times are the grid's points as the grid's step
+//! is written ([`grid_time`]: `0.009`, not the `0.009000000000000001` that
+//! `9 × 0.001` is in binary).
 
 /// Most ticks per axis: what the plots ask plotters for (`x_labels`,
 /// `y_labels`), and what [`tick_label`] assumes when it bounds the step.
@@ -87,9 +90,91 @@ pub fn column_header(name: &str, unit: &str) -> String {
     }
 }
 
+/// A CSV value: the shortest digits that read back to the same `f64`, in
+/// the model description's format (plain for `1e-4 <= |x| < 1e16`,
+/// scientific elsewhere); NaN and infinities as Rust prints them (`NaN`,
+/// `inf`), which spreadsheet and pandas readers accept.
+pub fn csv_number(x: f64) -> String {
+    fmi2_describe::model_description::format_real(x).unwrap_or_else(|| x.to_string())
+}
+
+/// Most decimals [`grid_time`] rounds to: beyond them a step has no short
+/// decimal form (`1/3 s`), and the time is written as it is.
+const MOST_GRID_DECIMALS: i32 = 12;
+
+/// A time `t = start + k·step` of a communication grid, as a CSV value:
+/// rounded to the decimals `start` and `step` are written with (`0.01` has
+/// two), so the row reads as the grid point the master meant. The binary
+/// `k·step` differs from it by an ulp or so (`1990 × 0.01 =
+/// 19.900000000000002`); rounding moves it by no more. A grid without a
+/// short decimal form (a step of `1/3 s`) writes `t` unchanged
+/// ([`csv_number`]).
+pub fn grid_time(t: f64, start: f64, step: f64) -> String {
+    let start_decimals = if start == 0.0 {
+        Some(0)
+    } else {
+        decimals(start)
+    };
+    let rounded = decimals(step)
+        .zip(start_decimals)
+        .map(|(a, b)| a.max(b).max(0))
+        .filter(|d| *d <= MOST_GRID_DECIMALS)
+        .map_or(t, |d| {
+            let scale = 10f64.powi(d);
+            (t * scale).round() / scale
+        });
+    csv_number(rounded)
+}
+
+/// The digits after the decimal point of `x`'s shortest form (`0.025`: 3,
+/// `10`: -1, so a whole-number grid rounds to whole numbers), or `None`
+/// for a value without one (zero, NaN, infinities).
+fn decimals(x: f64) -> Option<i32> {
+    if !(x.is_finite() && x != 0.0) {
+        return None;
+    }
+    let scientific = format!("{:e}", x.abs());
+    let (mantissa, exponent) = scientific.split_once('e')?;
+    let fraction = mantissa.split_once('.').map_or(0, |(_, f)| f.len());
+    Some(i32::try_from(fraction).ok()? - exponent.parse::<i32>().ok()?)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn grid_times_read_as_the_grid_points() {
+        assert_eq!((1990.0 * 0.01f64).to_string(), "19.900000000000002");
+        assert_eq!(grid_time(1990.0 * 0.01, 0.0, 0.01), "19.9");
+        assert_eq!(grid_time(9.0 * 0.001, 0.0, 0.001), "0.009");
+        assert_eq!(grid_time(7.0 * 0.05, 0.0, 0.05), "0.35");
+        assert_eq!(grid_time(3.0 * 0.025, 0.0, 0.025), "0.075");
+        assert_eq!(grid_time(30.0, 0.0, 10.0), "30");
+        assert_eq!(grid_time(0.0, 0.0, 0.001), "0");
+        assert_eq!(grid_time(2.0 * 1e-7, 0.0, 1e-7), "2e-7");
+        // A start with more decimals than the step keeps them.
+        assert_eq!(grid_time(0.0005 + 3.0 * 0.001, 0.0005, 0.001), "0.0035");
+    }
+
+    /// A step without a short decimal form leaves the time as it is.
+    #[test]
+    fn grid_times_of_a_step_without_decimals_are_unchanged() {
+        let third = 1.0 / 3.0;
+        assert_eq!(grid_time(2.0 * third, 0.0, third), csv_number(2.0 * third));
+        assert_eq!(grid_time(0.5, 0.0, f64::NAN), "0.5");
+    }
+
+    #[test]
+    fn csv_numbers_round_trip_in_the_description_format() {
+        for x in [0.1, 1e-8, -2.5e20, 123456.789, 1.483675632667908e-6] {
+            assert_eq!(csv_number(x).parse::<f64>(), Ok(x));
+        }
+        assert_eq!(csv_number(1.483675632667908e-6), "1.483675632667908e-6");
+        assert_eq!(csv_number(0.0528), "0.0528");
+        assert_eq!(csv_number(f64::NAN), "NaN");
+        assert_eq!(csv_number(f64::NEG_INFINITY), "-inf");
+    }
 
     #[test]
     fn columns_are_headed_name_and_unit() {
