@@ -69,3 +69,69 @@ fn safety_factor_scales_tip_slope() {
     let two = max_tip_slope(m.youngs_modulus, m.yield_strength, 2.0, LENGTH, THICKNESS).unwrap();
     assert!((one / two - 2.0).abs() < 1e-12);
 }
+
+/// Steps of the tip-slope scan that finds the steepest pose by brute force.
+const SCAN_STEPS: usize = 4000;
+/// The scan's resolution in ground angle: the pose is flat at its peak, so a
+/// slope step of ~1e-3 rad changes the angle by far less than this.
+const SCAN_RESOLUTION: f64 = 1e-6;
+
+/// A link that may bend past the steepest pose (polypropylene at l/t = 100
+/// allows 7 rad) stands at most on the peak of the ground angle over the tip
+/// slope, not on the flatter pose at its full slope; a stiff one (Ti-13) is
+/// limited by its stress. Both agree with the design report's limits.
+#[test]
+fn max_ground_angle_is_the_peak_of_the_pose() {
+    use flexgear::design::flexure_hinge::HingeFormula;
+    use flexgear::design::ground_angle::symmetric_gear_pose;
+    use flexgear::design::prb1r::END_MOMENT;
+    use flexgear::design::report::{gear_limits, GearDesignInput};
+    for key in ["polypropylene", "ti13"] {
+        let m = material(key).unwrap();
+        let slope =
+            max_tip_slope(m.youngs_modulus, m.yield_strength, 1.0, LENGTH, THICKNESS).unwrap();
+        let angle = max_ground_angle(
+            m.youngs_modulus,
+            m.yield_strength,
+            1.0,
+            LENGTH,
+            THICKNESS,
+            None,
+        )
+        .unwrap();
+        let scanned = (1..=SCAN_STEPS)
+            .map(|k| slope * k as f64 / SCAN_STEPS as f64)
+            .map(|s| {
+                symmetric_gear_pose(LENGTH, s, LENGTH, &END_MOMENT)
+                    .unwrap()
+                    .ground_angle
+            })
+            .fold(f64::NEG_INFINITY, f64::max);
+        println!(
+            "{key}: theta0_max {slope:.3} rad, max ground angle {:.3} deg, scanned {:.3} deg",
+            angle.to_degrees(),
+            scanned.to_degrees()
+        );
+        assert!(
+            (angle - scanned).abs() <= SCAN_RESOLUTION,
+            "{key}: {angle} against {scanned}"
+        );
+        // gear_limits reads the material, sizes and offset only.
+        let input = GearDesignInput {
+            material: *m,
+            safety_factor: 1.0,
+            length: LENGTH,
+            thickness: THICKNESS,
+            width: 0.02,
+            links: 2,
+            rigid_offset: LENGTH,
+            weight: 50.0,
+            ground_angle: 0.0,
+            hinge_formula: HingeFormula::ParosWeisbordExact,
+            hinge_thickness_ratio: 0.5,
+            hinge_stress_concentration: 1.0,
+            belt: None,
+        };
+        assert_eq!(angle, gear_limits(&input).unwrap().max_ground_angle());
+    }
+}

@@ -55,11 +55,15 @@ pub fn max_tip_slope(
     tip_slope::stress_limited_tip_slope(length, thickness, allowable, youngs_modulus)
 }
 
-/// Maximum ground angle `γ_g,max` \[rad\] the gear can stand on: both legs at
-/// [`max_tip_slope`] in opposite senses (symmetric-differential drive), feet
-/// placed by the PRB 1R model with Howell's end-moment constants (paper
-/// Eq. 27-28): `tan γ_g = γ sin Θ / (1 − γ (1 − cos Θ) + L₀/l)`,
-/// `Θ = θ₀,max/c_θ`.
+/// Maximum ground angle `γ_g,max` \[rad\] the gear can stand on: both legs
+/// bent in opposite senses (symmetric-differential drive), feet placed by the
+/// PRB 1R model with Howell's end-moment constants (paper Eq. 27-28):
+/// `tan γ_g = γ sin Θ / (1 − γ (1 − cos Θ) + L₀/l)`, `Θ = θ₀/c_θ`, at
+/// `θ₀ = min(θ₀,max, θ₀*)`: the [`max_tip_slope`] the stress allows, or the
+/// slope `θ₀*` at which the pose is steepest when the link may bend further
+/// (a flexible material: bending past `θ₀*` only flattens the gear again).
+/// The same pose as [`GearLimits::steepest`], so the design report, the CLI
+/// and FlexGear.fmu's `gear.maxGroundAngle` agree.
 ///
 /// `rigid_offset` is L₀ \[m\], the horizontal offset from the fuselage centre
 /// to the root of the flexible link; `None` uses the paper's default
@@ -80,6 +84,6 @@ pub fn max_ground_angle(
         thickness,
     )?;
     let offset = rigid_offset.unwrap_or(length);
-    ground_angle::symmetric_gear_pose(length, slope, offset, &prb1r::END_MOMENT)
+    ground_angle::steepest_gear_pose(length, slope, offset, &prb1r::END_MOMENT)
         .map(|pose| pose.ground_angle)
 }
