@@ -297,7 +297,7 @@
     <ScalarVariable name="leg.maxTipSlope" valueReference="303" description="Stress-limited tip slope of a link under a pure end moment (paper Eq. 23)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="gear.maxGroundAngle" valueReference="304" description="Largest ground angle the legs reach at leg.maxTipSlope (PRB 1R, rigid offset = leg.length)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="gear.maxGroundAngle" valueReference="304" description="Largest ground angle the legs reach (PRB 1R, rigid offset = leg.length): at leg.maxTipSlope, or at the steepest pose when the legs may bend further" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
   </ModelVariables>

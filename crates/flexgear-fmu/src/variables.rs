@@ -104,7 +104,7 @@ fmi2_export::variable_table! {
     LEG_NATURAL_FREQUENCY = 301: calculated("leg.naturalFrequency", "First natural frequency of the clamped leg (Ritz)", Kind::real("Hz", None), FlexGearFmu::leg_natural_frequency);
     LEG_MASS = 302: calculated("leg.mass", "Mass of one leg (all its links)", Kind::real("kg", None), FlexGearFmu::leg_mass);
     LEG_MAX_TIP_SLOPE = 303: calculated("leg.maxTipSlope", "Stress-limited tip slope of a link under a pure end moment (paper Eq. 23)", Kind::real("rad", DEG), FlexGearFmu::leg_max_tip_slope);
-    GEAR_MAX_GROUND_ANGLE = 304: calculated("gear.maxGroundAngle", "Largest ground angle the legs reach at leg.maxTipSlope (PRB 1R, rigid offset = leg.length)", Kind::real("rad", DEG), FlexGearFmu::gear_max_ground_angle);
+    GEAR_MAX_GROUND_ANGLE = 304: calculated("gear.maxGroundAngle", "Largest ground angle the legs reach (PRB 1R, rigid offset = leg.length): at leg.maxTipSlope, or at the steepest pose when the legs may bend further", Kind::real("rad", DEG), FlexGearFmu::gear_max_ground_angle);
 }
 
 /// Everything `modelDescription.xml` says about FlexGear.
