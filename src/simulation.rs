@@ -157,6 +157,18 @@ impl Simulation {
     /// Advances to exactly `end`. On failure the state stays at the last
     /// accepted time.
     pub fn advance_to(&mut self, end: f64) -> Result<(), SolverError<ModelError>> {
+        self.advance_to_observed(end, |_| {})
+    }
+
+    /// [`Simulation::advance_to`], calling `inside(state)` with the state at
+    /// the end of each internal step before `end` (the state at `end` is
+    /// [`Simulation::state`] afterwards): for checks of what happens
+    /// between the caller's points.
+    pub fn advance_to_observed(
+        &mut self,
+        end: f64,
+        mut inside: impl FnMut(&State),
+    ) -> Result<(), SolverError<ModelError>> {
         if end == self.state.time {
             return Ok(());
         }
@@ -167,12 +179,21 @@ impl Simulation {
         };
         let mut t = self.state.time;
         let system = self.plant.with_inputs(&self.inputs);
-        let result = self.integrator.advance(
+        let result = self.integrator.advance_observed(
             &system,
             &tolerances(&self.params.solver),
             &mut t,
             &mut z,
             end,
+            |t, z| {
+                if t < end {
+                    inside(&State {
+                        time: t,
+                        q: modes.shapes * z.eta,
+                        qd: modes.shapes * z.rate,
+                    });
+                }
+            },
         );
         self.state = State {
             time: t,

@@ -263,6 +263,22 @@ impl<const N: usize> Integrator<N> {
         z: &mut Modal<N>,
         end: f64,
     ) -> Result<(), SolverError<S::Error>> {
+        self.advance_observed(system, tolerances, t, z, end, |_, _| {})
+    }
+
+    /// [`Integrator::advance`], calling `accepted(t, z)` after each accepted
+    /// step with the state it ends at (the last one at `end`): what a caller
+    /// checks between its own points, e.g. a limit the state may pass and
+    /// leave again inside one long advance.
+    pub fn advance_observed<S: ModalSystem<N>>(
+        &mut self,
+        system: &S,
+        tolerances: &Tolerances,
+        t: &mut f64,
+        z: &mut Modal<N>,
+        end: f64,
+        mut accepted: impl FnMut(f64, &Modal<N>),
+    ) -> Result<(), SolverError<S::Error>> {
         if !end.is_finite() || end < *t {
             return Err(SolverError::InvalidEndTime { t: *t, end });
         }
@@ -312,6 +328,7 @@ impl<const N: usize> Integrator<N> {
                     stats.single_steps += 1;
                     *t = if lands { end } else { *t + size };
                     *z = coarse;
+                    accepted(*t, z);
                     start_forcing = None;
                     last_failure_non_finite = false;
                     continue;
@@ -332,6 +349,7 @@ impl<const N: usize> Integrator<N> {
                 self.stats.accepted_steps += 1;
                 *t = if lands { end } else { *t + size };
                 *z = candidate;
+                accepted(*t, z);
                 start_forcing = None;
                 let growth = (SAFETY * norm.powf(-1.0 / ERROR_ORDER)).min(MAX_GROWTH);
                 let proposal = size * growth.max(1.0);

@@ -31,6 +31,12 @@ def warnings(log: CapturedLog) -> list:
     return found
 
 
+def cause(message: str) -> str:
+    """The leg and kind a warning names, after the layer's prefix and without the time of a state
+    inside the step ("legR yields")."""
+    return message.split(": ")[1].split(" at t = ")[0]
+
+
 def do_step(fmu, t_next: float) -> int:
     """One fmi2DoStep to `t_next`, returning its status (fmpy's `doStep` drops it)."""
     status = call_status(fmu.slave.fmi2DoStep, fmu.slave.component, fmu.time, t_next - fmu.time, fmi2True)
@@ -84,7 +90,7 @@ def test_a_large_initial_deflection_is_warned_once_and_the_run_goes_on(flexgear)
             out_of_range += abs(fmu.get("legR.tipDeflection")) / 0.25 > 0.1
         assert out_of_range > 100, "the deflection stays out of range for many steps"
         later = warnings(fmu.log)
-        causes = [r.message.split(": ")[1] for r in later]
+        causes = [cause(r.message) for r in later]
         assert not any(c.startswith("legR leaves") for c in causes), "the initial cause is not repeated"
         assert "legR yields" in causes, "the released leg swings past yield (the trial's 1.88)"
         assert len(set(causes)) == len(causes), f"each cause once: {causes}"
@@ -115,7 +121,7 @@ def test_a_yielding_leg_is_warned_once_per_leg_and_reset_rearms_it(flexgear, lan
         past = (rows[:, 1:] > 1.0).sum(axis=0)
         assert (past > 10).all(), f"both legs past yield at many steps: {past}"
         first = warnings(fmu.log)
-        assert sorted(r.message.split(": ")[1] for r in first) == ["legL yields", "legR yields"]
+        assert sorted(cause(r.message) for r in first) == ["legL yields", "legR yields"]
         for r in first:
             assert r.message.startswith("fmi2DoStep at t = ")
             assert "stressRatio = 1." in r.message and "> 1" in r.message
@@ -147,7 +153,7 @@ def test_simulate_fmu_reports_the_trial_case_once(flexgear_path):
     assert len(result) > 1000, "the run completed"
     warned = [(c, m) for s, c, m in received if s == fmi2Warning]
     assert all(c == WARNING_CATEGORY for c, _ in warned)
-    causes = [m.split(": ")[1] for _, m in warned]
+    causes = [cause(m) for _, m in warned]
     assert causes.count("legR leaves the range of the Ritz beam model") == 1
     assert causes.count("legR yields") == 1
     assert len(set(causes)) == len(causes), causes

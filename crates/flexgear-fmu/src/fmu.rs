@@ -11,7 +11,7 @@ use fmi2_export::warning::Warnings;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 use std::cell::Cell;
 
-use crate::validity;
+use crate::validity::{self, StepPeaks};
 use crate::variables::MODEL_INFO;
 
 /// One FlexGear instance.
@@ -20,6 +20,8 @@ pub struct FlexGearFmu {
     sim: Simulation,
     /// Outputs at the current state, computed on first read after a change.
     outputs: Cell<Option<Outputs>>,
+    /// The validity limits passed inside the last step, for its check.
+    peaks: StepPeaks,
 }
 
 fn error(e: impl std::fmt::Display) -> ModelError {
@@ -33,6 +35,7 @@ impl FlexGearFmu {
         FlexGearFmu {
             sim,
             outputs: Cell::new(None),
+            peaks: StepPeaks::default(),
         }
     }
 
@@ -165,7 +168,15 @@ impl Fmi2Model for FlexGearFmu {
     fn do_step(&mut self, current_communication_point: f64, step: f64) -> Result<(), StepFailure> {
         self.outputs.set(None);
         let end = current_communication_point + step;
-        self.sim.advance_to(end).map_err(|e| {
+        let section = self.sim.plant().section;
+        // Only this step's states: not those of a step that failed or was
+        // rolled back.
+        self.peaks = StepPeaks::default();
+        let peaks = &mut self.peaks;
+        let advanced = self
+            .sim
+            .advance_to_observed(end, |s| peaks.observe(&section, s.time, &s.q, &s.qd));
+        advanced.map_err(|e| {
             StepFailure::integration_failed(current_communication_point, self.sim.time(), e)
         })
     }
@@ -177,7 +188,9 @@ impl Fmi2Model for FlexGearFmu {
     /// The legs' yield and Ritz-range warnings ([`crate::validity`]).
     fn check_validity(&mut self, warnings: &mut Warnings<'_>) {
         let state = self.sim.state();
-        validity::check_legs(&self.sim.plant().section, &state.q, &state.qd, warnings);
+        let section = &self.sim.plant().section;
+        self.peaks.report(section, warnings);
+        validity::check_legs(section, &state.q, &state.qd, None, warnings);
     }
 
     fn serialize_state(&self, e: &mut Encoder<'_>) {

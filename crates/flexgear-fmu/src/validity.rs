@@ -4,7 +4,10 @@
 //! the status and why).
 //!
 //! Checked after `fmi2ExitInitializationMode` (the initial state) and after
-//! every completed `fmi2DoStep` (the state at the communication point), per
+//! every completed `fmi2DoStep`: the state at the communication point and,
+//! for a step longer than the integrator's, the states inside it where a
+//! limit was passed furthest ([`StepPeaks`]), so a leg that yields and
+//! springs back between two communication points is still reported. Per
 //! leg:
 //!
 //! - **yield**: `legR.stressRatio > 1` ([`YIELD_STRESS_RATIO`]);
@@ -66,15 +69,76 @@ pub const RITZ_RANGE: [Cause; 2] = [Cause::new(2), Cause::new(3)];
 /// The variable prefix of each leg.
 const LEG_NAMES: [&str; 2] = ["legR", "legL"];
 
+/// Where, inside one `fmi2DoStep`, each cause went furthest past its limit:
+/// the states at the ends of the integrator's steps before the
+/// communication point ([`StepPeaks::observe`]), reported with it
+/// ([`StepPeaks::report`]). Nothing is kept while every limit holds.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepPeaks {
+    /// Per cause, in the order yield right, yield left, Ritz right, Ritz
+    /// left: how far past the limit (the stress ratio or the tip deflection
+    /// over the length) and the state there.
+    peaks: [Option<Peak>; 4],
+}
+
+/// A state past a limit: how far past, and the state at time `t`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Peak {
+    excess: f64,
+    t: f64,
+    q: Coordinates,
+    qd: Coordinates,
+}
+
+impl StepPeaks {
+    /// Keeps the state `(q, q̇)` at `t` for each cause it passes further
+    /// than any state since the last [`StepPeaks::report`].
+    pub fn observe(&mut self, section: &Section, t: f64, q: &Coordinates, qd: &Coordinates) {
+        for leg in 0..2 {
+            let o = LegOutputs::of(section, q, qd, leg);
+            let excess = [
+                (leg, o.stress_ratio - YIELD_STRESS_RATIO),
+                (
+                    2 + leg,
+                    o.tip_deflection.abs() / section.length - RITZ_MAX_TIP_DEFLECTION_RATIO,
+                ),
+            ];
+            for (cause, by) in excess {
+                let slot = &mut self.peaks[cause];
+                if by > 0.0 && slot.is_none_or(|furthest| by > furthest.excess) {
+                    *slot = Some(Peak {
+                        excess: by,
+                        t,
+                        q: *q,
+                        qd: *qd,
+                    });
+                }
+            }
+        }
+    }
+
+    /// Reports the causes the kept states pass ([`check_legs`]; each cause
+    /// is still sent once per instance) and forgets them.
+    pub fn report(&mut self, section: &Section, warnings: &mut Warnings<'_>) {
+        for peak in self.peaks.iter().flatten() {
+            check_legs(section, &peak.q, &peak.qd, Some(peak.t), warnings);
+        }
+        *self = StepPeaks::default();
+    }
+}
+
 /// Reports every cause that holds for the legs of `section` at `(q, q̇)`
 /// (the layer's prefix names the call and the time: an initial state is
-/// reported by `fmi2ExitInitializationMode at t = ...`).
+/// reported by `fmi2ExitInitializationMode at t = ...`); `inside`: the
+/// state is at that time inside the step, which the message then says.
 pub fn check_legs(
     section: &Section,
     q: &Coordinates,
     qd: &Coordinates,
+    inside: Option<f64>,
     warnings: &mut Warnings<'_>,
 ) {
+    let inside = Inside(inside);
     for leg in 0..2 {
         if !(warnings.pending(YIELD[leg]) || warnings.pending(RITZ_RANGE[leg])) {
             continue;
@@ -85,7 +149,7 @@ pub fn check_legs(
             warnings.warn(
                 YIELD[leg],
                 format_args!(
-                    "{name} yields: {name}.stressRatio = {:.3} > {YIELD_STRESS_RATIO} \
+                    "{name} yields{inside}: {name}.stressRatio = {:.3} > {YIELD_STRESS_RATIO} \
                      (root stress {:.1} MPa over the allowable leg.yieldStrength / \
                      leg.safetyFactor = {:.1} MPa); the elastic beam model no longer holds, \
                      results from here on are not physical (warned once)",
@@ -100,7 +164,7 @@ pub fn check_legs(
             warnings.warn(
                 RITZ_RANGE[leg],
                 format_args!(
-                    "{name} leaves the range of the Ritz beam model: {name}.tipDeflection = \
+                    "{name} leaves the range of the Ritz beam model{inside}: {name}.tipDeflection = \
                      {:.1} mm is {:.3} of leg.length = {:.1} mm, beyond {RITZ_MAX_TIP_DEFLECTION_RATIO} \
                      where the linear (small-deflection) beam is {:.0} % off the exact large-deflection \
                      elastica; the error grows with the square of the deflection (4 % at 0.2, 10 % at \
@@ -111,6 +175,19 @@ pub fn check_legs(
                     RITZ_DEFLECTION_ERROR * 100.0,
                 ),
             );
+        }
+    }
+}
+
+/// `" at t = 0.012345 s, inside the step"` (to the microsecond) for a
+/// state inside a step, nothing for the state at the call's own time.
+struct Inside(Option<f64>);
+
+impl std::fmt::Display for Inside {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0 {
+            Some(t) => write!(f, " at t = {t:.6} s, inside the step"),
+            None => Ok(()),
         }
     }
 }

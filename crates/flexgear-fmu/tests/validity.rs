@@ -98,11 +98,13 @@ fn the_default_run_warns_of_nothing_in_either_variant() {
     }
 }
 
-/// The cause a FlexGear warning reports: its leg and kind.
+/// The cause a FlexGear warning reports: its leg and kind (without the
+/// time of a state inside the step).
 fn cause(record: &LogRecord) -> String {
     let m = &record.message;
     let body = &m[m.find(": ").expect("the layer's prefix") + 2..];
-    body.split(':').next().unwrap().to_owned()
+    let cause = body.split(':').next().unwrap();
+    cause.split(" at t = ").next().unwrap().to_owned()
 }
 
 /// The trial's case: a 0.2 m initial deflection of the 0.25 m leg. It is
@@ -290,4 +292,65 @@ fn a_yielding_leg_is_warned_once_per_leg_and_reset_rearms_it() {
         messages(&w),
         "the same two warnings after fmi2Reset"
     );
+}
+
+/// A time when both legs are back below yield after having passed it, on
+/// the yielding run of [`yielding_session`] (the physics core in 1-ms
+/// steps) \[s\].
+fn back_below_yield(yield_strength: f64) -> f64 {
+    let mut params = Params::default();
+    params.init.leg_r = [0.0, 0.0];
+    params.init.leg_l = [0.0, 0.0];
+    params.leg.yield_strength = yield_strength;
+    let mut sim = Simulation::new(params, 0.0).unwrap();
+    let mut passed = false;
+    for k in 1..=3000 {
+        let t = f64::from(k) * 1e-3;
+        sim.advance_to(t).unwrap();
+        let ratios = sim.outputs().unwrap().legs.map(|l| l.stress_ratio);
+        passed |= ratios.iter().any(|&r| r > 1.0);
+        if passed && ratios.iter().all(|&r| r < 0.5) {
+            return t;
+        }
+    }
+    panic!("the yielding run never fell back below half the yield stress");
+}
+
+/// One long `fmi2DoStep` across a yield, ending with both legs back below
+/// it: the check at the communication point alone would see nothing; the
+/// states inside the step are checked too, and the warning says when.
+#[test]
+fn a_yield_inside_a_long_step_is_warned() {
+    let yield_strength = 0.5 * largest_root_stress_from_straight_legs();
+    let end = back_below_yield(yield_strength);
+    let s = yielding_session(yield_strength);
+    assert_eq!(s.step(0.0, end), fmi2Status::Warning);
+    for r in [vr::LEG_R_STRESS_RATIO, vr::LEG_L_STRESS_RATIO] {
+        assert!(
+            s.get_real(r).1 < 0.5,
+            "below yield at the communication point"
+        );
+    }
+    let w = warnings_of(&s);
+    assert!(!w.is_empty(), "the yield inside the step is reported");
+    for record in &w {
+        let m = &record.message;
+        // The layer's prefix names the instance time, the step's end.
+        assert!(
+            m.starts_with(&format!("fmi2DoStep at t = {end} s: ")),
+            "{m}"
+        );
+        assert!(m.contains(" yields at t = "), "{m}");
+        assert!(m.contains(" s, inside the step: "), "{m}");
+        let inside: f64 = m
+            .split(" yields at t = ")
+            .nth(1)
+            .unwrap()
+            .split(' ')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!(inside > 0.0 && inside < end, "{inside} inside (0, {end})");
+    }
 }
