@@ -513,7 +513,7 @@ def add_master_arguments(
     parser.add_argument(
         "--set", action="append", type=assignment, default=[], metavar="NAME=VALUE",
         help="set a parameter of the gear or of DeckMotion (found by name; SI units; repeatable), "
-        "e.g. --set controller.lambda=2 --set seed=7 --set spectrum=jonswap",
+        "e.g. --set controller.lambda=2 --set seed=7 --set spectrum=2 (JONSWAP)",
     )
     parser.add_argument("--list-parameters", action="store_true", help="list both FMUs' parameters and exit")
     parser.add_argument("--settle", type=finite_float, default=settling_time, help=f"{settling_help} [s] (default {settling_time:g})")

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DeckMotion" guid="{adb6c1be-f3bb-3bab-8c09-2e6e9ec58b4a}" description="Helideck landing-spot motion of a frigate-like ship in a regular or irregular sea (body axes x forward, y starboard, z down; roll &gt; 0 starboard down, pitch &gt; 0 bow up, heave &gt; 0 down; FlexGear.deck.roll = -DeckMotion.roll)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DeckMotion" guid="{b387000c-a977-60c7-e560-2e9af155120e}" description="Helideck landing-spot motion of a frigate-like ship in a regular or irregular sea (body axes x forward, y starboard, z down; roll &gt; 0 starboard down, pitch &gt; 0 bow up, heave &gt; 0 down; FlexGear.deck.roll = -DeckMotion.roll)" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DeckMotion" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -31,21 +31,6 @@
       <BaseUnit m="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Spectrum" description="Sea model">
-      <Enumeration>
-        <Item name="bretschneider" value="1" description="Bretschneider / ITTC two-parameter spectrum"/>
-        <Item name="jonswap" value="2" description="JONSWAP spectrum, gamma = 3.3"/>
-        <Item name="regular" value="3" description="one regular wave of height Hs and period Tp along heading"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Spreading" description="Directional spreading of an irregular sea">
-      <Enumeration>
-        <Item name="longCrested" value="1" description="all waves travel along heading"/>
-        <Item name="cosineSquared" value="2" description="short-crested, cos^2 spreading about heading"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: the call succeeded but something needs attention"/>
     <Category name="logStatusDiscard" description="Why a call returned fmi2Discard (e.g. the integrator could not complete a step)"/>
@@ -116,11 +101,11 @@
     <ScalarVariable name="peakPeriod" valueReference="103" description="Spectral peak period Tp (regular sea: wave period); 0 = from seaState" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="spectrum" valueReference="104" description="Wave spectrum, or one regular wave of height Hs and period Tp" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Spectrum" start="1"/>
+    <ScalarVariable name="spectrum" valueReference="104" description="Wave spectrum: 1 Bretschneider/ITTC, 2 JONSWAP (gamma 3.3), 3 one regular wave of height Hs and period Tp along heading" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="spreading" valueReference="105" description="Directional spreading of an irregular sea about heading" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Spreading" start="2"/>
+    <ScalarVariable name="spreading" valueReference="105" description="Directional spreading of an irregular sea about heading: 1 long-crested (every wave along heading), 2 cos^2 short-crested" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="waveComponents" valueReference="106" description="Number of random-phase wave components of an irregular sea" causality="parameter" variability="fixed" initial="exact">
       <Integer min="150" max="300" start="200"/>

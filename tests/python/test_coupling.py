@@ -1,5 +1,6 @@
 """FlexGear on DeckMotion: `FlexGearOnDeck.ssp` as is in DNV's libcosim (libcosimpy) and in Ecos
-(ecospy), and the fmpy master of `examples/deck_coupling.py` against libcosim.
+(ecospy), and the fmpy master of `examples/deck_coupling.py` against libcosim; and a copy of the
+SSP that also binds DeckMotion's Integer `spectrum` to the regular wave, run in both engines.
 
 Both engines are Jacobi-type fixed-step masters with zero-order hold and no input derivatives:
 after each step from t_k to t_(k+1) they transfer the deck's outputs at t_(k+1), times the SSP's
@@ -10,18 +11,24 @@ computed its step with `deck.roll = -roll(t_k)`, and the master run without deri
 
 from __future__ import annotations
 
+import copy
 import math
 import sys
+import xml.etree.ElementTree as ET
+import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from ssp_engines import built_ssp, ecos_series, inline_parameter_set, libcosim_series, read_ssd
+from ssp_engines import SSV, built_ssp, ecos_series, inline_parameter_set, libcosim_series, read_ssd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "examples"))
 
 from deck_coupling import run_master  # noqa: E402
+
+SSD_URI = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSC_URI = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 
 STEP = 0.01
 STOP = 20.0
@@ -43,6 +50,29 @@ TIME_GRID_ROUNDING = 1e-15  # rad
 SAME_INPUTS_FUSELAGE_ROLL = 1e-12  # rad
 
 GEAR_NAMES = ("deck.roll", "reference.roll", "fuselage.roll")
+DECK_NAMES = ("roll", "rollAcceleration")
+
+# DeckMotion's `spectrum` code of one regular wave of height Hs and period Tp along `heading`
+# (its description: 1 Bretschneider/ITTC, 2 JONSWAP, 3 regular wave). An Integer, not an
+# Enumeration, so that an SSP binding reaches the FMU in libcosim and Ecos.
+REGULAR_WAVE = 3
+# More than half the regular wave's encounter period (2 pi / w_e = 9.2 s): the roll swings through
+# zero and a peak.
+REGULAR_STOP = 5.0
+REGULAR_STEPS = round(REGULAR_STOP / STEP)
+# docs/DECK.md §2: the regular wave of DeckMotion's defaults (sea state 6: Tp = 12.4 s; 15 kn;
+# heading 150 deg) is met at w_e = w - (w^2/g) U cos(beta).
+_WAVE_FREQUENCY = 2 * math.pi / 12.4  # rad/s
+_SPEED = 15 * 1852 / 3600  # m/s
+_GRAVITY = 9.80665  # m/s^2
+ENCOUNTER_FREQUENCY = _WAVE_FREQUENCY - _WAVE_FREQUENCY**2 / _GRAVITY * _SPEED * math.cos(math.radians(150))
+# One sinusoid at w_e: rollAcceleration = -w_e^2 roll, to the rounding of two evaluations of the
+# same complex amplitude and of w_e, relative to the peak acceleration (measured: 0 in both engines).
+ONE_SINUSOID = 1e-12
+# The default irregular sea (200 components) is far from one sinusoid at w_e: measured 0.59 of the
+# peak acceleration in both engines over the 20 s window, and as much with the binding when
+# DeckMotion declared `spectrum` an Enumeration (the engines ignored it); asserted: 0.05.
+IRREGULAR_SEA = 0.05
 
 
 @pytest.fixture(scope="module")
@@ -70,13 +100,13 @@ def engine_times() -> np.ndarray:
 @pytest.fixture(scope="module")
 def libcosim_run(ssp_path: Path) -> dict[str, np.ndarray]:
     """Series at t_1 .. t_N of libcosim's run of the SSP: gear's GEAR_NAMES and deck's `roll`."""
-    return libcosim_series(ssp_path, STEP, STEPS, GEAR_NAMES, (), ("roll",))
+    return libcosim_series(ssp_path, STEP, STEPS, GEAR_NAMES, (), DECK_NAMES)
 
 
 @pytest.fixture(scope="module")
 def ecos_run(ssp_path: Path, ecos_parameter_set: str) -> dict[str, np.ndarray]:
     """Series at t_1 .. t_N of Ecos' run of the SSP, read by `instance::name` after each step."""
-    return ecos_series(ssp_path, ecos_parameter_set, STEP, STEPS, STOP, GEAR_NAMES, (), ("roll",))
+    return ecos_series(ssp_path, ecos_parameter_set, STEP, STEPS, STOP, GEAR_NAMES, (), DECK_NAMES)
 
 
 def test_libcosim_gear_receives_minus_the_deck_roll(libcosim_run):
@@ -120,6 +150,63 @@ def test_master_passes_minus_the_deck_roll_and_tracks_it():
     assert np.max(np.abs(run.series["roll"])) > MEANINGFUL_ROLL
     assert np.max(np.abs(run.series["deck.roll"] + run.series["roll"])) <= SIGN_EXACT
     assert np.max(np.abs(run.series["reference.roll"] - run.series["deck.roll"])) <= REFERENCE_HOLD
+
+
+def with_deck_spectrum(ssp_path: Path, out: Path, code: int) -> Path:
+    """A copy of the SSP whose `deck` component also binds `spectrum = code` (an `ssv:Integer`
+    in a copy of the gear's inline parameter set, so the set keeps its one name)."""
+    with zipfile.ZipFile(ssp_path) as archive:
+        entries = {info: archive.read(info) for info in archive.infolist()}
+    ssd = read_ssd(ssp_path)
+    for prefix, uri in (("ssd", SSD_URI), ("ssc", SSC_URI), ("ssv", SSV[1:-1])):
+        ET.register_namespace(prefix, uri)
+    components = {c.get("name"): c for c in ssd.iter(f"{{{SSD_URI}}}Component")}
+    bindings = copy.deepcopy(components["gear"].find(f"{{{SSD_URI}}}ParameterBindings"))
+    (parameter,) = bindings.iter(f"{SSV}Parameter")
+    parameter.set("name", "spectrum")
+    parameter.find(f"{SSV}Integer").set("value", str(code))
+    components["deck"].append(bindings)
+    with zipfile.ZipFile(out, "w") as archive:
+        for info, data in entries.items():
+            if info.filename == "SystemStructure.ssd":
+                data = ET.tostring(ssd, encoding="UTF-8", xml_declaration=True)
+            archive.writestr(info, data)
+    return out
+
+
+@pytest.fixture(scope="module")
+def regular_ssp_path(ssp_path: Path, tmp_path_factory) -> Path:
+    return with_deck_spectrum(ssp_path, tmp_path_factory.mktemp("ssp") / "FlexGearOnRegularSea.ssp", REGULAR_WAVE)
+
+
+def one_sinusoid_residual(run: dict[str, np.ndarray]) -> float:
+    """max |rollAcceleration + w_e^2 roll| of the deck, relative to its peak acceleration: 0 to
+    rounding for one regular wave met at w_e, of order 1 for an irregular sea."""
+    roll, acceleration = run["deck::roll"], run["deck::rollAcceleration"]
+    assert np.max(np.abs(roll)) > MEANINGFUL_ROLL
+    return float(np.max(np.abs(acceleration + ENCOUNTER_FREQUENCY**2 * roll)) / np.max(np.abs(acceleration)))
+
+
+def test_the_default_sea_is_not_one_sinusoid(libcosim_run, ecos_run):
+    """Without the binding both engines run DeckMotion's default irregular sea, which the
+    one-sinusoid check below tells apart."""
+    assert one_sinusoid_residual(libcosim_run) > IRREGULAR_SEA
+    assert one_sinusoid_residual(ecos_run) > IRREGULAR_SEA
+
+
+@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
+def test_an_ssp_binding_of_spectrum_gives_the_regular_wave(regular_ssp_path, engine):
+    """`spectrum = 3` bound in the SSP reaches DeckMotion in libcosim and in Ecos: the deck rolls
+    as one sinusoid at the regular wave's encounter frequency. An engine that ignored the value
+    (as both ignore an Enumeration) would run the default irregular sea and fail."""
+    if engine == "libcosim":
+        run = libcosim_series(regular_ssp_path, STEP, REGULAR_STEPS, GEAR_NAMES, (), DECK_NAMES)
+    else:
+        parameter_set = inline_parameter_set(read_ssd(regular_ssp_path))
+        run = ecos_series(regular_ssp_path, parameter_set, STEP, REGULAR_STEPS, REGULAR_STOP, GEAR_NAMES, (), DECK_NAMES)
+    assert one_sinusoid_residual(run) <= ONE_SINUSOID
+    # The gear's own binding (reference.source = 2) still applies next to the deck's.
+    assert_reference(run)
 
 
 def test_master_refuses_a_bad_step():

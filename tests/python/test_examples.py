@@ -28,6 +28,7 @@ import sys
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -40,7 +41,7 @@ sys.path.insert(0, str(EXAMPLES))
 import deck_coupling  # noqa: E402
 import deck_landing  # noqa: E402
 from coupling import communication_points, grid_time_text  # noqa: E402
-from deck_coupling import ParameterError, model_description, route_parameters, run_master  # noqa: E402
+from deck_coupling import ParameterError, convert_value, model_description, route_parameters, run_master  # noqa: E402
 
 # A child run of an example: importing fmpy and numpy, extracting two FMUs and a short run take
 # a few seconds on this 2-core machine; far longer means it hangs.
@@ -353,8 +354,7 @@ def descriptions(flexgear_path, deck_path):
         ("controller.lambda", "2.5", "gear", 2.5),  # Real
         ("reference.source", "1", "gear", 1),  # Integer
         ("model.nonlinear", "False", "gear", False),  # Boolean
-        ("spectrum", "jonswap", "deck", 2),  # Enumeration by item name
-        ("spreading", "2", "deck", 2),  # Enumeration by item value
+        ("spectrum", "2", "deck", 2),  # an Integer code (JONSWAP), not an Enumeration
         ("DeckMotion.seed", "7", "deck", 7),  # a name qualified by the FMU's modelName
     ],
 )
@@ -370,8 +370,7 @@ def test_values_are_routed_and_converted_by_the_variables_type(descriptions, nam
     [
         ("reference.source", "1.5", "FlexGear reference.source is an Integer: '1.5' is not a whole number"),
         ("model.holdRoll", "maybe", "FlexGear model.holdRoll is a Boolean: 'maybe' is not true or false"),
-        ("spectrum", "calm", "DeckMotion spectrum is an Enumeration: 'calm' is none of bretschneider (1)"),
-        ("spreading", "7", "DeckMotion spreading is an Enumeration: '7' is none of"),
+        ("spectrum", "jonswap", "DeckMotion spectrum is an Integer: 'jonswap' is not a whole number"),
         ("gear.totalInertia", "1", "FlexGear gear.totalInertia is a calculatedParameter variable"),
     ],
 )
@@ -379,6 +378,17 @@ def test_bad_values_are_refused_naming_the_variable(descriptions, name, text, me
     with pytest.raises(ParameterError) as refused:
         route_parameters([(name, text)], descriptions)
     assert message in str(refused.value)
+
+
+def test_an_enumeration_takes_an_item_name_or_its_value():
+    """No shipped FMU declares an Enumeration (the OSP engines ignore them), but `--set` still
+    converts one of another FMU: by item name or value, anything else refused with the items."""
+    items = [SimpleNamespace(name="calm", value="1"), SimpleNamespace(name="rough", value="2")]
+    variable = SimpleNamespace(type="Enumeration", name="sea", declaredType=SimpleNamespace(items=items))
+    assert convert_value("Vessel", variable, "rough") == 2
+    assert convert_value("Vessel", variable, "1") == 1
+    with pytest.raises(ParameterError, match=r"Vessel sea is an Enumeration: '3' is none of calm \(1\), rough \(2\)"):
+        convert_value("Vessel", variable, "3")
 
 
 # ---- plots -------------------------------------------------------------------------------------------

@@ -48,6 +48,62 @@ impl fmt::Display for ConfigError {
 
 impl std::error::Error for ConfigError {}
 
+/// `spectrum`'s Integer codes (the FMU's Integer parameter, not an FMI
+/// Enumeration: DNV's libcosim and Ecos ignore Enumerations, so an SSP could
+/// not set one).
+const SPECTRUM_CODES: &str = "1 (Bretschneider/ITTC), 2 (JONSWAP) or 3 (regular wave)";
+
+/// `spreading`'s Integer codes.
+const SPREADING_CODES: &str = "1 (long-crested) or 2 (cos^2 short-crested)";
+
+impl SeaKind {
+    /// The sea of `spectrum` code `code`: 1 Bretschneider/ITTC, 2 JONSWAP,
+    /// 3 one regular wave; any other code is refused naming `spectrum`,
+    /// the codes and the value.
+    pub fn from_code(code: i32) -> Result<SeaKind, ConfigError> {
+        match code {
+            1 => Ok(SeaKind::Irregular(SpectrumKind::Bretschneider)),
+            2 => Ok(SeaKind::Irregular(SpectrumKind::Jonswap)),
+            3 => Ok(SeaKind::Regular),
+            _ => Err(ConfigError(format!(
+                "spectrum = {code} must be {SPECTRUM_CODES}"
+            ))),
+        }
+    }
+
+    /// The Integer code of `spectrum`.
+    pub fn code(self) -> i32 {
+        match self {
+            SeaKind::Irregular(SpectrumKind::Bretschneider) => 1,
+            SeaKind::Irregular(SpectrumKind::Jonswap) => 2,
+            SeaKind::Regular => 3,
+        }
+    }
+}
+
+impl Spreading {
+    /// The spreading of `spreading` code `code`: 1 long-crested, 2 cos²
+    /// short-crested; any other code is refused naming `spreading`, the
+    /// codes and the value.
+    pub fn from_code(code: i32) -> Result<Spreading, ConfigError> {
+        match code {
+            1 => Ok(Spreading::LongCrested),
+            2 => Ok(Spreading::CosineSquared),
+            _ => Err(ConfigError(format!(
+                "spreading = {code} must be {SPREADING_CODES}"
+            ))),
+        }
+    }
+
+    /// The Integer code of `spreading`.
+    pub fn code(self) -> i32 {
+        match self {
+            Spreading::LongCrested => 1,
+            Spreading::CosineSquared => 2,
+        }
+    }
+}
+
 /// Every parameter of a deck-motion run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DeckConfig {
@@ -274,6 +330,24 @@ mod tests {
             ..DeckConfig::default()
         };
         assert_eq!(explicit.sea_parameters(), Ok((2.0, 12.4)));
+    }
+
+    #[test]
+    fn spectrum_and_spreading_codes_round_trip_and_others_are_refused() {
+        for code in 1..=3 {
+            assert_eq!(SeaKind::from_code(code).map(SeaKind::code), Ok(code));
+        }
+        for code in 1..=2 {
+            assert_eq!(Spreading::from_code(code).map(Spreading::code), Ok(code));
+        }
+        assert_eq!(
+            SeaKind::from_code(4).unwrap_err().0,
+            "spectrum = 4 must be 1 (Bretschneider/ITTC), 2 (JONSWAP) or 3 (regular wave)"
+        );
+        assert_eq!(
+            Spreading::from_code(0).unwrap_err().0,
+            "spreading = 0 must be 1 (long-crested) or 2 (cos^2 short-crested)"
+        );
     }
 
     #[test]

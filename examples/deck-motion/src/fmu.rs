@@ -11,11 +11,9 @@ use fmi2_export::fmu_state::{Decoder, Encoder};
 use fmi2_export::variable::ValueReference;
 use fmi2_export::{Fmi2Model, ModelError, StepFailure};
 
-use crate::config::{DeckConfig, SeaKind};
+use crate::config::DeckConfig;
 use crate::motion::{DeckMotion, Kinematics, SpotMotion};
-use crate::spectrum::SpectrumKind;
-use crate::spreading::Spreading;
-use crate::variables::{spectrum_item, spreading_item, vr, MODEL_INFO};
+use crate::variables::{vr, MODEL_INFO};
 
 /// One DeckMotion instance.
 #[derive(Clone, Debug)]
@@ -50,42 +48,6 @@ fn output_derivative(m: &SpotMotion, vr: ValueReference) -> Option<f64> {
         vr::WAVE_ELEVATION => position(&m.elevation),
         _ => return None,
     })
-}
-
-pub(crate) fn sea_item(sea: SeaKind) -> i32 {
-    match sea {
-        SeaKind::Irregular(SpectrumKind::Bretschneider) => spectrum_item::BRETSCHNEIDER,
-        SeaKind::Irregular(SpectrumKind::Jonswap) => spectrum_item::JONSWAP,
-        SeaKind::Regular => spectrum_item::REGULAR,
-    }
-}
-
-pub(crate) fn sea_from_item(item: i32) -> Result<SeaKind, ModelError> {
-    match item {
-        spectrum_item::BRETSCHNEIDER => Ok(SeaKind::Irregular(SpectrumKind::Bretschneider)),
-        spectrum_item::JONSWAP => Ok(SeaKind::Irregular(SpectrumKind::Jonswap)),
-        spectrum_item::REGULAR => Ok(SeaKind::Regular),
-        other => Err(ModelError::new(format!(
-            "spectrum = {other} is unknown: 1 bretschneider, 2 jonswap, 3 regular"
-        ))),
-    }
-}
-
-pub(crate) fn spreading_item(spreading: Spreading) -> i32 {
-    match spreading {
-        Spreading::LongCrested => spreading_item::LONG_CRESTED,
-        Spreading::CosineSquared => spreading_item::COSINE_SQUARED,
-    }
-}
-
-pub(crate) fn spreading_from_item(item: i32) -> Result<Spreading, ModelError> {
-    match item {
-        spreading_item::LONG_CRESTED => Ok(Spreading::LongCrested),
-        spreading_item::COSINE_SQUARED => Ok(Spreading::CosineSquared),
-        other => Err(ModelError::new(format!(
-            "spreading = {other} is unknown: 1 longCrested, 2 cosineSquared"
-        ))),
-    }
 }
 
 /// The user's Integer seed as the generator's u64, one to one (never fails).

@@ -4,25 +4,10 @@
 use fmi2_export::logger::STANDARD_LOG_CATEGORIES;
 use fmi2_export::variable::*;
 
-use crate::config::{HEADING_LIMIT, KNOT, MAX_COMPONENTS, MIN_COMPONENTS};
-use crate::fmu::{
-    sea_from_item, sea_item, seed_from_item, seed_item, spreading_from_item, spreading_item,
-    DeckMotionFmu,
-};
+use crate::config::{SeaKind, HEADING_LIMIT, KNOT, MAX_COMPONENTS, MIN_COMPONENTS};
+use crate::fmu::{seed_from_item, seed_item, DeckMotionFmu};
 use crate::sea_state::{FIRST_SEA_STATE, LAST_SEA_STATE};
-
-/// Enumeration values of `spectrum`.
-pub mod spectrum_item {
-    pub const BRETSCHNEIDER: i32 = 1;
-    pub const JONSWAP: i32 = 2;
-    pub const REGULAR: i32 = 3;
-}
-
-/// Enumeration values of `spreading`.
-pub mod spreading_item {
-    pub const LONG_CRESTED: i32 = 1;
-    pub const COSINE_SQUARED: i32 = 2;
-}
+use crate::spreading::Spreading;
 
 const DEG: Option<&str> = Some("deg");
 const DEG_PER_S: Option<&str> = Some("deg/s");
@@ -51,8 +36,8 @@ fmi2_export::variable_table! {
     SEA_STATE = 101: integer_parameter("seaState", "Sea state (Bales 1983 North Atlantic, 2..8) giving Hs and Tp where significantWaveHeight or peakPeriod is 0", Fixed, Kind::Integer { min: Some(FIRST_SEA_STATE), max: Some(LAST_SEA_STATE) }, 6, sea_state);
     SIGNIFICANT_WAVE_HEIGHT = 102: real_parameter("significantWaveHeight", "Significant wave height Hs (regular sea: wave height); 0 = from seaState", Fixed, Kind::real("m", None).with_min(0.0), 0.0, significant_wave_height);
     PEAK_PERIOD = 103: real_parameter("peakPeriod", "Spectral peak period Tp (regular sea: wave period); 0 = from seaState", Fixed, Kind::real("s", None).with_min(0.0), 0.0, peak_period);
-    SPECTRUM = 104: enumeration_parameter_via("spectrum", "Wave spectrum, or one regular wave of height Hs and period Tp", Fixed, "Spectrum", spectrum_item::BRETSCHNEIDER, sea_item, sea_from_item, sea);
-    SPREADING = 105: enumeration_parameter_via("spreading", "Directional spreading of an irregular sea about heading", Fixed, "Spreading", spreading_item::COSINE_SQUARED, spreading_item, spreading_from_item, spreading);
+    SPECTRUM = 104: integer_parameter_via("spectrum", "Wave spectrum: 1 Bretschneider/ITTC, 2 JONSWAP (gamma 3.3), 3 one regular wave of height Hs and period Tp along heading", Fixed, Kind::INTEGER.with_min(1.0).with_max(3.0), 1, SeaKind::code, SeaKind::from_code, sea);
+    SPREADING = 105: integer_parameter_via("spreading", "Directional spreading of an irregular sea about heading: 1 long-crested (every wave along heading), 2 cos^2 short-crested", Fixed, Kind::INTEGER.with_min(1.0).with_max(2.0), 2, Spreading::code, Spreading::from_code, spreading);
     WAVE_COMPONENTS = 106: integer_parameter("waveComponents", "Number of random-phase wave components of an irregular sea", Fixed, Kind::Integer { min: Some(MIN_COMPONENTS), max: Some(MAX_COMPONENTS) }, 200, components);
     TIME_OFFSET = 107: real_parameter("timeOffset", "Added to the simulation time before the sea is evaluated: picks a window of the same sea", Fixed, Kind::real("s", None), 0.0, time_offset);
     HEADING = 108: real_parameter("heading", "Main direction the waves travel relative to the bow: 180 deg head seas, 90 deg waves from port, 0 following (in [-2 pi, 2 pi]: both the 0..360 and the -180..180 deg conventions)", Fixed, Kind::real("rad", DEG).with_min(-HEADING_LIMIT).with_max(HEADING_LIMIT), 150.0 * std::f64::consts::PI / 180.0, heading);
@@ -81,41 +66,6 @@ static UNITS: &[UnitDefinition] = &[
     UnitDefinition::new("m/s2", BaseUnit { m: 1, s: -2, ..BaseUnit::ONE }, &[]),
 ];
 
-static ENUMERATIONS: &[EnumerationType] = &[
-    EnumerationType {
-        name: "Spectrum",
-        description: "Sea model",
-        items: &[
-            EnumerationItem {
-                name: "bretschneider",
-                description: "Bretschneider / ITTC two-parameter spectrum",
-            },
-            EnumerationItem {
-                name: "jonswap",
-                description: "JONSWAP spectrum, gamma = 3.3",
-            },
-            EnumerationItem {
-                name: "regular",
-                description: "one regular wave of height Hs and period Tp along heading",
-            },
-        ],
-    },
-    EnumerationType {
-        name: "Spreading",
-        description: "Directional spreading of an irregular sea",
-        items: &[
-            EnumerationItem {
-                name: "longCrested",
-                description: "all waves travel along heading",
-            },
-            EnumerationItem {
-                name: "cosineSquared",
-                description: "short-crested, cos^2 spreading about heading",
-            },
-        ],
-    },
-];
-
 /// The model description metadata.
 pub static MODEL_INFO: ModelInfo = ModelInfo {
     model_name: "DeckMotion",
@@ -129,7 +79,7 @@ pub static MODEL_INFO: ModelInfo = ModelInfo {
     license: "MIT",
     generation_tool: "flexgear build-fmu",
     units: UNITS,
-    enumerations: ENUMERATIONS,
+    enumerations: &[],
     log_categories: STANDARD_LOG_CATEGORIES,
     default_experiment: DefaultExperiment {
         start_time: 0.0,

@@ -8,11 +8,12 @@ use fmi2_describe::model_description::write_model_description;
 use fmi2_export::entry as e;
 use fmi2_export::guid::guid;
 use fmi2_export::types::fmi2Status;
+use fmi2_export::variable::{Kind, Start};
 use fmi2_export::Fmi2Model;
 use std::collections::HashSet;
-use DeckMotion::config::DeckConfig;
+use DeckMotion::config::{DeckConfig, SeaKind};
 use DeckMotion::fmu::DeckMotionFmu;
-use DeckMotion::variables::{spectrum_item, vr, MODEL_INFO, VARIABLES};
+use DeckMotion::variables::{vr, MODEL_INFO, VARIABLES};
 
 type Session = session::Session<DeckMotionFmu>;
 
@@ -155,13 +156,6 @@ fn bad_parameters_are_refused_with_their_names() {
         assert!(message.contains(name), "{message}");
         assert_eq!(s.reset(), fmi2Status::Ok);
     }
-    assert_ne!(
-        s.set_integer(vr::SPECTRUM, spectrum_item::REGULAR + 1),
-        fmi2Status::Ok
-    );
-    assert!(s.last_error().contains("spectrum"));
-    assert_eq!(s.reset(), fmi2Status::Ok);
-
     // Outside the ship: refused at fmi2ExitInitializationMode.
     assert_eq!(s.set_real(vr::SPOT_X, 80.0), fmi2Status::Ok);
     assert_eq!(s.setup(None, 0.0, None), fmi2Status::Ok);
@@ -173,6 +167,74 @@ fn bad_parameters_are_refused_with_their_names() {
         "{message}"
     );
     assert_ne!(s.step(0.0, STEP), fmi2Status::Ok);
+}
+
+/// `spectrum` and `spreading` are Integers with `min`/`max` (libcosim and
+/// Ecos ignore FMI Enumerations): the start is the default's code, every
+/// code in range is taken and reads back, and one outside is refused when
+/// set, with the variable, the bound and the value.
+#[test]
+fn spectrum_and_spreading_codes_out_of_range_are_refused_with_their_names() {
+    for (vr, name, start, max) in [
+        (vr::SPECTRUM, "spectrum", 1, 3),
+        (vr::SPREADING, "spreading", 2, 2),
+    ] {
+        let v = VARIABLES.iter().find(|v| v.vr == vr).unwrap();
+        assert_eq!((v.name, v.start), (name, Some(Start::Integer(start))));
+        let range = Kind::Integer {
+            min: Some(1),
+            max: Some(max),
+        };
+        assert_eq!(v.kind, range, "{name}");
+        let s = Session::new();
+        assert_eq!(s.setup(None, 0.0, None), fmi2Status::Ok);
+        assert_eq!(s.enter(), fmi2Status::Ok);
+        assert_eq!(s.get_integer(vr), (fmi2Status::Ok, start), "{name}");
+        for code in 1..=max {
+            assert_eq!(s.set_integer(vr, code), fmi2Status::Ok, "{name} = {code}");
+            assert_eq!(s.get_integer(vr), (fmi2Status::Ok, code), "{name}");
+        }
+        for (code, message) in [
+            (0, format!("{name} must be >= 1, got 0")),
+            (max + 1, format!("{name} must be <= {max}, got {}", max + 1)),
+        ] {
+            assert_eq!(
+                s.set_integer(vr, code),
+                fmi2Status::Error,
+                "{name} = {code}"
+            );
+            let logged = s.last_error();
+            assert!(
+                logged.ends_with(&message),
+                "{logged:?} should end with {message:?}"
+            );
+            assert_eq!(s.reset(), fmi2Status::Ok);
+        }
+    }
+}
+
+/// `spectrum = 3` set through the FMI layer runs the library's regular sea
+/// (one wave of height Hs and period Tp), not the default irregular one.
+#[test]
+fn spectrum_code_3_runs_the_regular_wave() {
+    let s = Session::new();
+    assert_eq!(s.set_integer(vr::SPECTRUM, 3), fmi2Status::Ok);
+    s.initialize();
+    let regular = DeckConfig {
+        sea: SeaKind::Regular,
+        ..DeckConfig::default()
+    }
+    .build()
+    .unwrap();
+    let irregular = DeckConfig::default().build().unwrap();
+    let mut t = 0.0;
+    for _ in 0..100 {
+        assert_eq!(s.step(t, STEP), fmi2Status::Ok);
+        t += STEP;
+        let roll = real(&s, vr::ROLL);
+        assert_eq!(roll, regular.at(t).roll.value);
+        assert_ne!(roll, irregular.at(t).roll.value);
+    }
 }
 
 #[test]
