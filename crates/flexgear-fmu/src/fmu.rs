@@ -171,7 +171,7 @@ impl Fmi2Model for FlexGearFmu {
         let section = self.sim.plant().section;
         // Only this step's states: not those of a step that failed or was
         // rolled back.
-        self.peaks = StepPeaks::default();
+        self.peaks.clear();
         let peaks = &mut self.peaks;
         let advanced = self
             .sim

@@ -79,6 +79,9 @@ pub struct StepPeaks {
     /// left: how far past the limit (the stress ratio or the tip deflection
     /// over the length) and the state there.
     peaks: [Option<Peak>; 4],
+    /// Some peak is kept (so that clearing an empty set, every step of a
+    /// run within the limits, touches nothing).
+    kept: bool,
 }
 
 /// A state past a limit: how far past, and the state at time `t`.
@@ -106,6 +109,7 @@ impl StepPeaks {
             for (cause, by) in excess {
                 let slot = &mut self.peaks[cause];
                 if by > 0.0 && slot.is_none_or(|furthest| by > furthest.excess) {
+                    self.kept = true;
                     *slot = Some(Peak {
                         excess: by,
                         t,
@@ -123,7 +127,14 @@ impl StepPeaks {
         for peak in self.peaks.iter().flatten() {
             check_legs(section, &peak.q, &peak.qd, Some(peak.t), warnings);
         }
-        *self = StepPeaks::default();
+        self.clear();
+    }
+
+    /// Forgets the kept states.
+    pub fn clear(&mut self) {
+        if self.kept {
+            *self = StepPeaks::default();
+        }
     }
 }
 
