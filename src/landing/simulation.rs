@@ -71,11 +71,21 @@ pub struct Conditions {
 }
 
 impl Conditions {
-    /// Whether `f` is the same function of `(t, y)` under both.
-    fn same(&self, other: &Conditions) -> bool {
-        self.inputs.same_signals(&other.inputs)
-            && self.params == other.params
-            && self.engaged_at == other.engaged_at
+    /// Those `plant` integrates under now.
+    fn of(plant: &LandingPlant) -> Self {
+        Conditions {
+            inputs: plant.inputs,
+            params: plant.params,
+            engaged_at: plant.engaged_at,
+        }
+    }
+
+    /// Whether `f` is the same function of `(t, y)` under these as under
+    /// those of `plant` (compared in place: a steady step copies nothing).
+    fn hold_for(&self, plant: &LandingPlant) -> bool {
+        self.inputs.same_signals(&plant.inputs)
+            && self.params == plant.params
+            && self.engaged_at == plant.engaged_at
     }
 }
 
@@ -328,14 +338,12 @@ impl LandingSimulation {
     pub fn advance_interpolating(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
         self.check_end(end)?;
         self.outputs_evaluated = false;
-        let conditions = Conditions {
-            inputs: self.plant.inputs,
-            params: self.plant.params,
-            engaged_at: self.plant.engaged_at,
-        };
-        let steady = self.conditions.is_some_and(|c| c.same(&conditions));
-        self.conditions = Some(conditions);
+        let steady = self
+            .conditions
+            .as_ref()
+            .is_some_and(|c| c.hold_for(&self.plant));
         if !steady {
+            self.conditions = Some(Conditions::of(&self.plant));
             self.restart_at_report();
             return self.advance_to(end);
         }
