@@ -11,6 +11,7 @@ const GROUND_ANGLE_BAND_DEG: f64 = 0.6;
 const LENGTH: f64 = 0.2;
 const THICKNESS: f64 = LENGTH / 100.0;
 
+/// `θ₀,max` and `γ_g,max` [rad] of material `key` at the file's sizes, S.F. = 1, L₀ = l.
 fn slope_and_ground_angle(key: &str) -> (f64, f64) {
     let m = material(key).unwrap();
     let slope = max_tip_slope(m.youngs_modulus, m.yield_strength, 1.0, LENGTH, THICKNESS).unwrap();
@@ -23,12 +24,13 @@ fn slope_and_ground_angle(key: &str) -> (f64, f64) {
         None,
     )
     .unwrap();
-    (slope, angle.to_degrees())
+    (slope, angle)
 }
 
 #[test]
 fn ti13_tip_slope_and_ground_angle() {
     let (slope, angle) = slope_and_ground_angle("ti13");
+    let angle = angle.to_degrees();
     println!("Ti-13: theta0_max = {slope:.4} rad (paper 2.05), ground angle {angle:.3} deg (paper 26.57, residual {:+.3})", angle - 26.57);
     assert!((slope - 2.05).abs() <= TIP_SLOPE_ROUNDING, "{slope}");
     assert!((angle - 26.57).abs() <= GROUND_ANGLE_BAND_DEG, "{angle}");
@@ -37,6 +39,7 @@ fn ti13_tip_slope_and_ground_angle() {
 #[test]
 fn al7075_tip_slope_and_ground_angle() {
     let (slope, angle) = slope_and_ground_angle("al7075");
+    let angle = angle.to_degrees();
     println!("Al 7075: theta0_max = {slope:.4} rad (paper 1.40), ground angle {angle:.3} deg (paper 19, residual {:+.3})", angle - 19.0);
     assert!((slope - 1.40).abs() <= TIP_SLOPE_ROUNDING, "{slope}");
     assert!((angle - 19.0).abs() <= GROUND_ANGLE_BAND_DEG, "{angle}");
@@ -88,17 +91,7 @@ fn max_ground_angle_is_the_peak_of_the_pose() {
     use flexgear::design::report::{gear_limits, GearDesignInput};
     for key in ["polypropylene", "ti13"] {
         let m = material(key).unwrap();
-        let slope =
-            max_tip_slope(m.youngs_modulus, m.yield_strength, 1.0, LENGTH, THICKNESS).unwrap();
-        let angle = max_ground_angle(
-            m.youngs_modulus,
-            m.yield_strength,
-            1.0,
-            LENGTH,
-            THICKNESS,
-            None,
-        )
-        .unwrap();
+        let (slope, angle) = slope_and_ground_angle(key);
         let scanned = (1..=SCAN_STEPS)
             .map(|k| slope * k as f64 / SCAN_STEPS as f64)
             .map(|s| {

@@ -407,8 +407,8 @@ impl LandingPlant {
     fn assemble(&mut self, t: f64, y: &[f64], accelerations: Option<&[f64]>) {
         let layout = self.layout;
         self.move_bodies(y, accelerations);
-        let e = self.loads(t, y);
-        self.evaluation = e;
+        self.evaluation = self.loads(t, y);
+        let e = &self.evaluation;
         let q = &y[layout.q()];
         let qd = &y[layout.qd()];
         let gravity = self.params.gravity;

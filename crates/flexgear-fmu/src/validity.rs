@@ -79,9 +79,6 @@ pub struct StepPeaks {
     /// left: how far past the limit (the stress ratio or the tip deflection
     /// over the length) and the state there.
     peaks: [Option<Peak>; 4],
-    /// Some peak is kept (so that clearing an empty set, every step of a
-    /// run within the limits, touches nothing).
-    kept: bool,
 }
 
 /// A state past a limit: how far past, and the state at time `t`.
@@ -109,7 +106,6 @@ impl StepPeaks {
             for (cause, by) in excess {
                 let slot = &mut self.peaks[cause];
                 if by > 0.0 && slot.is_none_or(|furthest| by > furthest.excess) {
-                    self.kept = true;
                     *slot = Some(Peak {
                         excess: by,
                         t,
@@ -130,9 +126,10 @@ impl StepPeaks {
         self.clear();
     }
 
-    /// Forgets the kept states.
+    /// Forgets the kept states (reading only the four tags while none is
+    /// kept, as in every step of a run within the limits).
     pub fn clear(&mut self) {
-        if self.kept {
+        if self.peaks.iter().any(Option::is_some) {
             *self = StepPeaks::default();
         }
     }

@@ -192,9 +192,6 @@ macro_rules! __table_place {
             set: Some(|m: &mut $model, v: $T| m.change_parameters(|p| p.$($path)+ = v)),
         }
     };
-    (@output $model:ty, $Variant:ident, $($path:tt)+) => {
-        $crate::__table_place!(@output_of $model, $Variant, outputs, $($path)+)
-    };
     (@output_of $model:ty, $Variant:ident, $method:ident, $($path:tt)+) => {
         $crate::table::Place::$Variant { get: |m: &$model| Ok(m.$method()?.$($path)+), set: None }
     };
@@ -238,10 +235,10 @@ macro_rules! __table_place {
         }
     };
     ($model:ty, output($name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
-        $crate::__table_place!(@output $model, Real, $($path)+)
+        $crate::__table_place!(@output_of $model, Real, outputs, $($path)+)
     };
     ($model:ty, boolean_output($name:literal, $desc:literal, $($path:tt)+)) => {
-        $crate::__table_place!(@output $model, Boolean, $($path)+)
+        $crate::__table_place!(@output_of $model, Boolean, outputs, $($path)+)
     };
     ($model:ty, output_of($method:ident, $name:literal, $desc:literal, $kind:expr, $($path:tt)+)) => {
         $crate::__table_place!(@output_of $model, Real, $method, $($path)+)
