@@ -18,6 +18,24 @@ use std::process::ExitCode;
 use plot_style::labels;
 
 const STOP_TIME: f64 = 20.0;
+/// A remainder of the run below this fraction of `--interval` is the
+/// rounding of `20 / interval`, not a step (`20 / 0.01` is
+/// 2000.0000000000002): it is folded into the last one.
+const REMAINDER_ROUNDING: f64 = 1e-9;
+
+/// The output points `k · interval` before [`STOP_TIME`], then
+/// [`STOP_TIME`] itself: an interval that does not divide the run (7 s)
+/// shortens the last one instead of running past 20 s.
+fn output_times(interval: f64) -> impl Iterator<Item = f64> {
+    let steps = ((STOP_TIME / interval - REMAINDER_ROUNDING).ceil() as u64).max(1);
+    (0..=steps).map(move |k| {
+        if k == steps {
+            STOP_TIME
+        } else {
+            k as f64 * interval
+        }
+    })
+}
 
 /// One CSV column: FMU variable name, its FMU unit, and how to read it.
 type Column = (&'static str, &'static str, fn(&Outputs) -> f64);
@@ -87,13 +105,9 @@ fn run() -> Result<(), String> {
     }
     let mut sim = Simulation::new(params, 0.0).map_err(|e| e.to_string())?;
     println!("{}", header());
-    let steps = (STOP_TIME / interval).round() as u64;
     let started = std::time::Instant::now();
-    for k in 0..=steps {
-        if k > 0 {
-            sim.advance_to(k as f64 * interval)
-                .map_err(|e| e.to_string())?;
-        }
+    for t in output_times(interval) {
+        sim.advance_to(t).map_err(|e| e.to_string())?;
         let o = sim.outputs().map_err(|e| e.to_string())?;
         let mut row = labels::grid_time(sim.time(), 0.0, interval);
         for (_, _, value) in &COLUMNS {
@@ -121,7 +135,20 @@ fn run() -> Result<(), String> {
 /// (`test = true` in the root `Cargo.toml`).
 #[cfg(test)]
 mod tests {
-    use super::{header, COLUMNS};
+    use super::{header, output_times, COLUMNS, STOP_TIME};
+
+    /// The run ends on 20 s whatever the interval, without a sliver of a
+    /// last step from the rounding of `20 / interval`.
+    #[test]
+    fn output_times_end_on_the_stop_time() {
+        let times = |interval| output_times(interval).collect::<Vec<_>>();
+        assert_eq!(times(7.0), [0.0, 7.0, 14.0, STOP_TIME]);
+        assert_eq!(times(100.0), [0.0, STOP_TIME]);
+        let hundredths = times(0.01);
+        assert_eq!(hundredths.len(), 2001);
+        assert_eq!(hundredths[1999], 1999.0 * 0.01);
+        assert_eq!(hundredths.last(), Some(&STOP_TIME));
+    }
 
     /// The FMU's model description, as committed.
     const MODEL_DESCRIPTION: &str =
