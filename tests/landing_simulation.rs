@@ -173,7 +173,10 @@ fn default_landing_keeps_clear_below_yield_near_prototype_force() {
 /// serde_json parses floats to within an ulp (without its
 /// `float_roundtrip` feature); that ulp changes the step-size controller's
 /// choices, so a state through JSON continues to within the solver's
-/// tolerance (rtol 1e-6), not bit for bit: ten times that.
+/// tolerance (rtol 1e-6), not bit for bit: ten times that. The rates'
+/// tolerance is relaxed by the leg's first frequency (`LandingPlant`'s
+/// tolerance factors), so theirs is that much larger (measured 1.3e-5
+/// relative on a joint rate, 1e-7 on the positions).
 const JSON_ROUNDTRIP_TOL: f64 = 1e-5;
 
 #[test]
@@ -193,10 +196,17 @@ fn snapshot_continues_bit_for_bit() {
     }
     assert_eq!(restored.snapshot(), sim.snapshot());
     assert_eq!(cloned.snapshot(), sim.snapshot());
-    for (a, b) in through_json.state().iter().zip(sim.state()) {
+    let plant = sim.plant();
+    let rates = plant.layout.qd();
+    for (i, (a, b)) in through_json.state().iter().zip(sim.state()).enumerate() {
+        let factor = if rates.contains(&i) {
+            plant.chain.first_frequency
+        } else {
+            1.0
+        };
         assert!(
-            (a - b).abs() <= JSON_ROUNDTRIP_TOL * (1.0 + b.abs()),
-            "{a} vs {b}"
+            (a - b).abs() <= factor * JSON_ROUNDTRIP_TOL * (1.0 + b.abs()),
+            "state {i}: {a} vs {b}"
         );
     }
     assert!(sim.metrics().touched_down());
@@ -536,4 +546,61 @@ fn outputs_read_from_the_reports_evaluation_equal_a_fresh_evaluation() {
         sim.outputs().unwrap().roll_relative_to_deck,
         before.roll_relative_to_deck
     );
+}
+
+/// How far a held peak may be from the true one (a run at tolerance
+/// 1e-12), in local error bounds of the states through the output's
+/// sensitivity: the state's global error at the peak's time, a few local
+/// errors, plus what sampling misses of the peak. Measured: at most 0.76
+/// (the stress ratio on the 1-ms grid) and 0.11 (the normal force).
+const PEAK_ERROR_BOUNDS: f64 = 2.0;
+/// The local error bound of a state of the default landing at the default
+/// tolerance (1e-6 + 1e-6 · 0.5).
+const STATE_ERROR: f64 = 1.5e-6;
+
+/// The held peaks of the default landing advanced to 5 s in steps of
+/// `interval` (interpolating; `None`: one advance).
+fn held_peaks(interval: Option<f64>, tolerance: f64) -> (f64, f64) {
+    let mut p = LandingParams::default();
+    p.solver.relative_tolerance = tolerance;
+    p.solver.absolute_tolerance = tolerance;
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    match interval {
+        Some(h) => {
+            let n = (5.0 / h).round() as usize;
+            for k in 1..=n {
+                sim.advance_interpolating(k as f64 * h).unwrap();
+            }
+        }
+        None => sim.advance_to(5.0).unwrap(),
+    }
+    let m = sim.metrics();
+    (m.max_stress_ratio, m.max_normal_force)
+}
+
+#[test]
+fn the_held_peaks_do_not_depend_on_the_communication_grid() {
+    let plant = LandingSimulation::new(LandingParams::default(), 0.0)
+        .unwrap()
+        .plant()
+        .clone();
+    // Sensitivities: the stress ratio per radian of the stiffest joint,
+    // and the normal force per metre of penetration (k_c).
+    let stiffest = plant.chain.stiffness.iter().copied().fold(0.0, f64::max);
+    let stress_ratio_per_rad =
+        stiffest / (plant.section.section_modulus * plant.section.allowable_stress);
+    let force_per_metre = plant.params.contact.stiffness;
+    let bound = |sensitivity: f64| PEAK_ERROR_BOUNDS * STATE_ERROR * sensitivity;
+    let (true_ratio, true_force) = held_peaks(Some(1e-3), 1e-12);
+    for interval in [Some(1e-3), Some(1e-2), Some(0.5), None] {
+        let (ratio, force) = held_peaks(interval, 1e-6);
+        assert!(
+            (ratio - true_ratio).abs() < bound(stress_ratio_per_rad),
+            "{interval:?}: stress ratio {ratio} against {true_ratio}"
+        );
+        assert!(
+            (force - true_force).abs() < bound(force_per_metre),
+            "{interval:?}: normal force {force} N against {true_force} N"
+        );
+    }
 }

@@ -166,8 +166,9 @@ pub struct LandingPlant {
     pub(super) dynamics: Dynamics,
     evaluation: Evaluation,
     pub(super) linearization: Linearization,
-    /// States interpolated while the touchdown is located (allocated once).
-    crossing_scratch: Vec<f64>,
+    /// States interpolated inside a step, for the metrics' samples and the
+    /// touchdown search (allocated once).
+    scratch: Vec<f64>,
 }
 
 impl LandingPlant {
@@ -217,7 +218,7 @@ impl LandingPlant {
             kinematics,
             dynamics,
             evaluation: Evaluation::default(),
-            crossing_scratch: vec![0.0; layout.dimension()],
+            scratch: vec![0.0; layout.dimension()],
         })
     }
 
@@ -456,19 +457,44 @@ impl LandingPlant {
     /// in contact, and a loop that engages at touchdown ramps from that time
     /// (the step that found it, microseconds long at a touchdown, was
     /// integrated without the loop).
-    pub fn accept_in_step(&mut self, t: f64, y: &[f64], step: &AcceptedStep<'_>) {
-        self.update_discrete(t, y, Some(step));
+    ///
+    /// Before `(t, y)`, the metrics take as many of the step's
+    /// [`AcceptedStep::sample_times`] after `since` (the last point they
+    /// took: the step's start, or a communication point inside the step)
+    /// as keep their samples at most a quarter step apart, on the dense
+    /// output ([`LandingPlant::sample_inside`]).
+    pub fn accept_in_step(&mut self, since: f64, t: f64, y: &[f64], step: &AcceptedStep<'_>) {
+        self.update_discrete(t, y, Some((step, since)));
+    }
+
+    /// The metrics at [`AcceptedStep::samples_between`] `since` and `t`, in
+    /// order. So the held peaks are sampled at most `h/4` apart inside
+    /// every step `h`, whatever the communication grid, and a peak is
+    /// missed by at most about a sixteenth of what the steps' ends alone
+    /// could miss; communication points closer than that (1 ms against the
+    /// default landing's steps of 10 ms) take no extra samples.
+    fn sample_inside(&mut self, step: &AcceptedStep<'_>, since: f64, t: f64) {
+        let mut scratch = std::mem::take(&mut self.scratch);
+        for time in step.samples_between(since, t) {
+            step.interpolate(time, &mut scratch);
+            let sample = self.sample(time, &scratch);
+            self.metrics.update(&sample);
+        }
+        self.scratch = scratch;
     }
 
     /// Both leave the plant observed at `(t, y)` ([`LandingPlant::observe`]).
-    fn update_discrete(&mut self, t: f64, y: &[f64], step: Option<&AcceptedStep<'_>>) {
+    fn update_discrete(&mut self, t: f64, y: &[f64], step: Option<(&AcceptedStep<'_>, f64)>) {
         let airborne = !self.metrics.touched_down();
+        if let Some((step, since)) = step {
+            self.sample_inside(step, since, t);
+        }
         let sample = self.sample(t, y);
         self.metrics.update(&sample);
-        if let Some(step) = step.filter(|_| airborne && self.metrics.touched_down()) {
-            let mut scratch = std::mem::take(&mut self.crossing_scratch);
+        if let Some((step, _)) = step.filter(|_| airborne && self.metrics.touched_down()) {
+            let mut scratch = std::mem::take(&mut self.scratch);
             let touchdown = step.first_crossing(|t, y| self.lowest_gap(t, y), &mut scratch);
-            self.crossing_scratch = scratch;
+            self.scratch = scratch;
             if let Some(touchdown) = touchdown.filter(|&time| time <= t) {
                 self.metrics.touchdown_time = touchdown;
             }
@@ -552,12 +578,17 @@ impl StiffSystem for LandingPlant {
     }
 
     /// The bristle states get `solver.absoluteTolerance` scaled to their
-    /// size: `|z| ≤ μ_s/σ₀` (7e-5 m by default), against positions of the
-    /// order of the leg length `l`, so their factor is `μ_s/(σ₀ l)` (at
-    /// most 1; a looser one lengthens the steps, but the peaks the metrics
-    /// hold are sampled at the steps' ends and then depend on the
-    /// communication grid beyond `tests/python/test_landing_steps.py`'s
-    /// bounds: measured 0.98 of the bound at 3 times looser, 2.5 at 30).
+    /// size: `|z| ≤ μ_s/σ₀` (7e-5 m by default) is a displacement of the
+    /// contact point, so it is measured against the contact's own length,
+    /// the foot radius `r`, as the positions are measured in metres: the
+    /// factor is `μ_s/(σ₀ r)` (at most 1). Measured on the default
+    /// landing (`benches/landing.rs`), against the leg length `l` in its
+    /// place (40 times tighter, which the bristles then set the step in
+    /// seven steps of ten): 472 steps instead of 707, 35 % less CPU, the
+    /// positions within 5.6e-8 m of a run at tolerance 1e-12 (8.2e-8 m
+    /// before). Looser still gains little (443 steps at 25 times looser,
+    /// where the tip joints' rates set the step) and costs position
+    /// accuracy (3.3e-7 m).
     /// The rates `q̇` get `velocity_factor`: the tolerances are
     /// stated for positions (m, rad), and a rate error `ε` in a motion of
     /// frequency `ω` moves the positions by about `ε/ω`.
@@ -565,7 +596,7 @@ impl StiffSystem for LandingPlant {
         factors.fill(1.0);
         factors[self.layout.qd()].fill(velocity_factor(&self.chain));
         let f = &self.params.friction;
-        let scale = (f.static_coefficient / (f.sigma0 * self.section.length)).min(1.0);
+        let scale = (f.static_coefficient / (f.sigma0 * self.params.foot.radius)).min(1.0);
         if f.is_on() {
             for leg in 0..2 {
                 factors[self.layout.bristle(leg)] = scale;
@@ -587,7 +618,7 @@ impl StiffSystem for LandingPlant {
         if step.t > self.discrete_until {
             return Ok(());
         }
-        self.accept_in_step(step.t, step.y, step);
+        self.accept_in_step(step.t_start, step.t, step.y, step);
         Ok(())
     }
 }

@@ -347,14 +347,14 @@ impl LandingSimulation {
             self.restart_at_report();
             return self.advance_to(end);
         }
-        if self.ahead.is_some() {
+        if let Some(reported) = self.ahead {
             if end < self.time {
                 self.report(end);
                 return Ok(());
             }
             // The step's end is reached: its discrete update is due.
             self.ahead = None;
-            self.accept_at_point();
+            self.accept_at_point(reported);
         }
         self.plant.discrete_until = end;
         let advanced = self.integrator.advance_to(
@@ -393,23 +393,25 @@ impl LandingSimulation {
     /// Reports `end` (inside the step ahead, before its end): the state
     /// interpolated there and its discrete update.
     fn report(&mut self, end: f64) {
-        self.ahead = Some(end);
-        self.interpolate(end);
         let step = self
             .integrator
             .last_step()
             .expect("an integrator ahead has a last step");
-        self.plant.accept_in_step(end, &self.reported, &step);
+        let since = self.ahead.unwrap_or(step.t_start);
+        self.ahead = Some(end);
+        step.interpolate(end, &mut self.reported);
+        self.plant.accept_in_step(since, end, &self.reported, &step);
     }
 
     /// The discrete update at the integrator's point, the end of the step
-    /// the reports were inside.
-    fn accept_at_point(&mut self) {
+    /// the reports were inside (the last of them at `reported`).
+    fn accept_at_point(&mut self, reported: f64) {
         let step = self
             .integrator
             .last_step()
             .expect("an integrator ahead has a last step");
-        self.plant.accept_in_step(self.time, &self.state, &step);
+        self.plant
+            .accept_in_step(reported, self.time, &self.state, &step);
     }
 
     /// The state at `time` (inside the last step) into `reported`.

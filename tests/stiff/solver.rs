@@ -920,3 +920,46 @@ fn touchdowns_and_lift_offs_are_located_between_steps() {
         "lift-off off by {error:e} s"
     );
 }
+
+/// Rounding of `t_start + k h/4` against `h/4` \[s\].
+const SPACING_ROUNDING: f64 = 1e-15;
+
+#[test]
+fn samples_between_points_keep_a_quarter_step_apart() {
+    let mut checked = 0;
+    let mut system = Observed {
+        system: Bouncer::FOOT,
+        hook: |step: &AcceptedStep<'_>| {
+            let (start, end, quarter) = (step.t_start, step.t, step.sample_spacing());
+            // From the step's start: its three quarter points.
+            let all: Vec<f64> = step.samples_between(start, end).collect();
+            let quarters: Vec<f64> = step.sample_times().take(3).collect();
+            assert_eq!(all, quarters);
+            // From points inside it: what keeps every gap to a quarter step.
+            for fraction in [0.1, 0.3, 0.5, 0.74, 0.76, 0.9] {
+                let since = start + fraction * (end - start);
+                let samples: Vec<f64> = step.samples_between(since, end).collect();
+                let points: Vec<f64> = std::iter::once(since)
+                    .chain(samples.iter().copied())
+                    .chain(std::iter::once(end))
+                    .collect();
+                for pair in points.windows(2) {
+                    assert!(pair[0] < pair[1], "{points:?}");
+                    assert!(
+                        pair[1] - pair[0] <= quarter + SPACING_ROUNDING,
+                        "{points:?}"
+                    );
+                }
+                // And no more: a sample fewer would leave a wider gap.
+                if fraction >= 0.75 {
+                    assert!(samples.is_empty(), "{fraction}: {samples:?}");
+                }
+            }
+            checked += 1;
+        },
+    };
+    let mut rodas = integrator(&system, 1e-6);
+    let (mut t, mut y) = (0.0, [1.0, 0.0]);
+    rodas.advance_to(&mut system, &mut t, &mut y, 1.0).unwrap();
+    assert!(checked > 10, "{checked} steps");
+}

@@ -298,14 +298,52 @@ impl<'a> AcceptedStep<'a> {
         }
     }
 
+    /// The times `t_start + s h` at `s = 1/4, 1/2, 3/4` and `t` itself (the
+    /// end exactly), in order: where a function of the state is looked at
+    /// inside the step ([`AcceptedStep::first_crossing`], the landing's
+    /// held peaks).
+    pub fn sample_times(&self) -> impl Iterator<Item = f64> + '_ {
+        let spacing = self.sample_spacing();
+        (1..=STEP_SAMPLES).map(move |k| {
+            if k == STEP_SAMPLES {
+                self.t
+            } else {
+                self.t_start + spacing * k as f64
+            }
+        })
+    }
+
+    /// A quarter of the step: the spacing of [`AcceptedStep::sample_times`].
+    pub fn sample_spacing(&self) -> f64 {
+        (self.t - self.t_start) / STEP_SAMPLES as f64
+    }
+
+    /// The [`AcceptedStep::sample_times`] strictly between `since` and
+    /// `until` that a function sampled at `since` and `until` also needs
+    /// there to be sampled at most [`AcceptedStep::sample_spacing`] apart,
+    /// in order: the first ones after `since`, while `until` is more than
+    /// a quarter step after the last sample. None when `until - since` is
+    /// at most a quarter step.
+    pub fn samples_between(&self, since: f64, until: f64) -> impl Iterator<Item = f64> + '_ {
+        let spacing = self.sample_spacing();
+        let mut last = since;
+        self.sample_times()
+            .filter(move |&s| s > since && s < until)
+            .take_while(move |&s| {
+                let needed = until - last > spacing;
+                last = s;
+                needed
+            })
+    }
+
     /// The first time in `(t_start, t]` at which `g(time, y(time))`, a
     /// scalar function of time and the state on the dense output (a contact
     /// gap to a moving deck, a slip velocity), has left the sign it has at
     /// `t_start`: where it is zero
     /// or of the other sign. `None` if `g(y_start)` is zero (the crossing
     /// was at the step's start, the previous step's end) or if `g` keeps
-    /// its sign at `s = 1/4, 1/2, 3/4, 1` (a double crossing between two of
-    /// these samples is missed; the step controller keeps steps short where
+    /// its sign at the [`AcceptedStep::sample_times`] (a double crossing
+    /// between two of these samples is missed; the step controller keeps steps short where
     /// the state changes fast). `scratch` (`n` long) holds the interpolated
     /// states passed to `g`.
     ///
@@ -330,15 +368,10 @@ impl<'a> AcceptedStep<'a> {
         }
         let start_side = ga > 0.0;
         let crossed = |v: f64| (v > 0.0) != start_side || v == 0.0;
-        let h = self.t - self.t_start;
         let (mut b, mut gb) = (a, ga);
         let mut bracketed = false;
-        for k in 1..=CROSSING_SAMPLES {
-            b = if k == CROSSING_SAMPLES {
-                self.t
-            } else {
-                self.t_start + h * k as f64 / CROSSING_SAMPLES as f64
-            };
+        for sample in self.sample_times() {
+            b = sample;
             gb = at(b, scratch);
             if crossed(gb) {
                 bracketed = true;
@@ -379,9 +412,8 @@ impl<'a> AcceptedStep<'a> {
     }
 }
 
-/// Samples per step at which [`AcceptedStep::first_crossing`] looks for a
-/// sign change (at `s = k/4`).
-const CROSSING_SAMPLES: usize = 4;
+/// Samples per step of [`AcceptedStep::sample_times`] (at `s = k/4`).
+const STEP_SAMPLES: usize = 4;
 /// Most evaluations of the regula falsi in [`AcceptedStep::first_crossing`]
 /// (it converges superlinearly; bisection alone would need about 50 to
 /// reach the resolution of time from a step of 1 s).
