@@ -442,3 +442,64 @@ fn jacobian_and_time_derivative_agree_with_central_differences() {
         }
     }
 }
+
+/// `∂f/∂t` by central differences at `(t, y)`, each entry's largest
+/// magnitude.
+fn time_difference(plant: &mut LandingPlant, t: f64, y: &[f64]) -> f64 {
+    let n = plant.layout.dimension();
+    let h = 1e-7;
+    let (mut plus, mut minus) = (vec![0.0; n], vec![0.0; n]);
+    plant.rhs(t + h, y, &mut plus).unwrap();
+    plant.rhs(t - h, y, &mut minus).unwrap();
+    plus.iter()
+        .zip(&minus)
+        .map(|(p, m)| ((p - m) / (2.0 * h)).abs())
+        .fold(0.0, f64::max)
+}
+
+/// With every input held and the loop's ramp over, nothing depends on `t`
+/// itself: `∂f/∂t` is zero, and so is every difference in `t`, bit for
+/// bit. While the ramp runs, or with a sinusoid reference, or a moving
+/// input, it is not.
+#[test]
+fn time_derivative_is_zero_exactly_when_nothing_depends_on_time() {
+    let mut rng = Random::new(5);
+    let base = everything_on();
+    let mut sinusoid = base;
+    sinusoid.reference.source = flexgear::landing::params::LandingReference::Sinusoid;
+    sinusoid.reference.amplitude = 0.01;
+    let t = 0.5;
+    // (params, engaged at, moving inputs, time-dependent)
+    let cases = [
+        (base, Some(0.1), false, false),
+        (base, None, false, false),
+        (base, Some(0.4), false, true),
+        (sinusoid, Some(0.1), false, true),
+        (base, Some(0.1), true, true),
+    ];
+    for (params, engaged_at, moving, depends) in cases {
+        let mut plant = LandingPlant::new(&params).unwrap();
+        if moving {
+            moving_inputs(&mut plant);
+        }
+        plant.engaged_at = engaged_at;
+        let mut y = random_state(&plant, &mut rng);
+        // A small roll, still: the command inside its limit (a saturated
+        // one is constant in time).
+        let coordinates = plant.layout.coordinates;
+        y[ROLL] = 0.01;
+        y[coordinates + ROLL] = 0.0;
+        press(&mut plant, t, &mut y, 5e-4);
+        let n = plant.layout.dimension();
+        let mut dfdt = vec![f64::NAN; n];
+        assert!(plant.time_derivative(t, &y, &mut dfdt).unwrap());
+        let largest = dfdt.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let difference = time_difference(&mut plant, t, &y);
+        let case = format!("engaged at {engaged_at:?}, moving {moving}");
+        if depends {
+            assert!(largest > 0.0 && difference > 0.0, "{case}: {largest:e}");
+        } else {
+            assert_eq!((largest, difference), (0.0, 0.0), "{case}");
+        }
+    }
+}

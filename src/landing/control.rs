@@ -85,6 +85,21 @@ impl Controller {
         }
     }
 
+    /// Whether the command can change with `t` itself from `t` on, for
+    /// inputs that are held: a sinusoid reference of non-zero amplitude,
+    /// or a ramp not yet complete (or not yet started) after `t`.
+    pub fn varies_in_time(&self, engaged_at: Option<f64>, t: f64) -> bool {
+        let sinusoid = self.reference.source == LandingReference::Sinusoid
+            && self.reference.amplitude != 0.0
+            && self.reference.frequency != 0.0;
+        let ramping = engaged_at.is_some_and(|t0| {
+            self.activation.enabled
+                && self.activation.ramp_time > 0.0
+                && t < t0 + self.activation.ramp_time
+        });
+        sinusoid || ramping
+    }
+
     /// The command at time `t` for the roll `θ` and rate `θ̇`.
     pub fn command(
         &self,

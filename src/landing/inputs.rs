@@ -69,6 +69,11 @@ impl LandingInputs {
             .all(|(a, b)| a.same_signal(b))
     }
 
+    /// Whether every input is held ([`Signal::is_constant`]).
+    pub fn are_constant(&self) -> bool {
+        self.signals().iter().all(|s| s.is_constant())
+    }
+
     /// The deck line at time `t`.
     pub fn deck(&self, t: f64) -> Deck {
         Deck::new(

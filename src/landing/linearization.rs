@@ -290,13 +290,21 @@ impl LandingPlant {
     }
 
     /// `∂f/∂t` at `(t, y)` into `dfdt`: the inputs' ramps, the deck's
-    /// motion and the reference's change.
+    /// motion and the reference's change. Zero, without a pass, when
+    /// nothing depends on `t` itself: every input held, and the loop's
+    /// command constant in time
+    /// ([`Controller::varies_in_time`](super::control::Controller::varies_in_time)): a still
+    /// deck, as in the default landing after the loop's ramp.
     pub(super) fn linearize_in_time(
         &mut self,
         t: f64,
         y: &[f64],
         dfdt: &mut [f64],
     ) -> Result<(), LandingError> {
+        if self.inputs.are_constant() && !self.controller.varies_in_time(self.engaged_at, t) {
+            dfdt.fill(0.0);
+            return Ok(());
+        }
         self.linearize_at(t, y)?;
         let n = self.layout.coordinates;
         let first = self.first_free();

@@ -84,14 +84,18 @@ impl Signal {
         }
     }
 
+    /// Whether the input is held: no derivative given.
+    pub fn is_constant(&self) -> bool {
+        self.derivatives.iter().all(|&d| d == 0.0)
+    }
+
     /// Whether `self` and `other` are the same function of time: a
     /// constant's origin does not matter (an importer that sets an
     /// unchanged value again changes nothing).
     pub fn same_signal(&self, other: &Signal) -> bool {
-        let constant = self.derivatives.iter().all(|&d| d == 0.0);
         self.value == other.value
             && self.derivatives == other.derivatives
-            && (constant || self.origin == other.origin)
+            && (self.is_constant() || self.origin == other.origin)
     }
 }
 
