@@ -386,7 +386,7 @@ fn active_gear_levels_on_rolling_deck_where_passive_follows() {
 const COMMUNICATION_STEP: f64 = 1e-3;
 /// Positions at every communication point against a run at tolerance
 /// 1e-12 \[m\]: the accuracy target for the default landing
-/// (measured: 2.3e-7 m; the dense output is of order 3, within the
+/// (measured: 3.1e-7 m; the dense output is of order 3, within the
 /// tolerance of 1e-6).
 const INTERPOLATED_POSITION_TOL: f64 = 1e-6;
 /// Steps an interpolating 1-ms run may take beyond one advance over the

@@ -580,15 +580,17 @@ impl StiffSystem for LandingPlant {
     /// The bristle states get `solver.absoluteTolerance` scaled to their
     /// size: `|z| ≤ μ_s/σ₀` (7e-5 m by default) is a displacement of the
     /// contact point, so it is measured against the contact's own length,
-    /// the foot radius `r`, as the positions are measured in metres: the
-    /// factor is `μ_s/(σ₀ r)` (at most 1). Measured on the default
-    /// landing (`benches/landing.rs`), against the leg length `l` in its
-    /// place (40 times tighter, which the bristles then set the step in
-    /// seven steps of ten): 472 steps instead of 707, 35 % less CPU, the
-    /// positions within 5.6e-8 m of a run at tolerance 1e-12 (8.2e-8 m
-    /// before). Looser still gains little (443 steps at 25 times looser,
-    /// where the tip joints' rates set the step) and costs position
-    /// accuracy (3.3e-7 m).
+    /// the foot's diameter `2 r`, as the positions are measured in metres:
+    /// the factor is `μ_s/(2 σ₀ r)` (at most 1). Measured on the default
+    /// landing (`benches/landing.rs`, and the 1-ms points of
+    /// `tests/landing_simulation.rs`), against the leg length `l` in its
+    /// place (20 times tighter, with which the bristles set the step in
+    /// seven steps of ten): 491 steps instead of 707, a third less CPU,
+    /// the positions at every 1-ms point within 3.1e-7 m of a run at
+    /// tolerance 1e-12 (2.2e-7 m before). Against the radius: 473 steps but
+    /// 5.6e-7 m; looser still gains little (the tip joints' rates then set
+    /// the step).
+    ///
     /// The rates `q̇` get `velocity_factor`: the tolerances are
     /// stated for positions (m, rad), and a rate error `ε` in a motion of
     /// frequency `ω` moves the positions by about `ε/ω`.
@@ -596,7 +598,8 @@ impl StiffSystem for LandingPlant {
         factors.fill(1.0);
         factors[self.layout.qd()].fill(velocity_factor(&self.chain));
         let f = &self.params.friction;
-        let scale = (f.static_coefficient / (f.sigma0 * self.params.foot.radius)).min(1.0);
+        let diameter = 2.0 * self.params.foot.radius;
+        let scale = (f.static_coefficient / (f.sigma0 * diameter)).min(1.0);
         if f.is_on() {
             for leg in 0..2 {
                 factors[self.layout.bristle(leg)] = scale;
