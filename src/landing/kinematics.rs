@@ -281,7 +281,8 @@ impl Kinematics {
         for (leg, mount) in mounts.iter().enumerate() {
             let mut angle = q[ROLL] + mount.axis_angle;
             let units = &mut self.orientations.units[leg];
-            units[0] = unit(angle);
+            // `A(θ) e_i`: the stub's direction without a sine of its own.
+            units[0] = self.orientations.attitude * mount.axis;
             for (j, u) in units[1..].iter_mut().enumerate() {
                 angle += q[FUSELAGE_COORDINATES + leg * joints + j];
                 *u = unit(angle);
