@@ -26,7 +26,7 @@
 use super::kinematics::{cross, ROLL, X, Y};
 use super::metrics::Sample;
 use super::plant::{LandingError, LandingPlant, Layout};
-use nalgebra::{Rotation2, Vector2};
+use nalgebra::Vector2;
 
 /// `footR.*` / `footL.*`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -168,7 +168,7 @@ impl LandingPlant {
             .fold(root_moment.abs(), f64::max);
         let max_stress = largest / self.section.section_modulus;
         let terms = &self.legs[leg];
-        let tip = Rotation2::new(y[ROLL]).inverse() * kinematics.foot(leg).centre.position;
+        let tip = kinematics.attitude().inverse() * kinematics.foot(leg).centre.position;
         LegOutputs {
             root_moment,
             max_stress,
