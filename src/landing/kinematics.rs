@@ -119,15 +119,17 @@ pub struct Kinematics {
     /// Per leg, the joints `P_1..P_N` and the foot `P_{N+1}`.
     pub joints: [Vec<Point>; 2],
     joint_count: usize,
-    /// The orientations at `orientation_q`.
+    /// The orientations at the angles `orientation_angles`.
     orientations: Orientations,
-    /// The `q` the orientations belong to (NaN before the first update).
-    orientation_q: Vec<f64>,
+    /// The angles `q[ROLL..]` the orientations belong to (NaN before the
+    /// first update): `x` and `y` turn nothing.
+    orientation_angles: Vec<f64>,
 }
 
 /// The unit vectors of every body at one `q`: what the sines and cosines
-/// of an update are. A Jacobian differences the rates, the bristles and
-/// time at the same `q`, so most updates find them unchanged.
+/// of an update are. A Jacobian differences `x`, `y`, the rates, the
+/// bristles and time at the same angles, so most updates find them
+/// unchanged.
 #[derive(Clone, Debug, PartialEq)]
 struct Orientations {
     /// `A(θ)`.
@@ -166,7 +168,7 @@ impl Kinematics {
                 attitude: nalgebra::Rotation2::identity(),
                 units: [vec![Vector2::zeros(); n + 1], vec![Vector2::zeros(); n + 1]],
             },
-            orientation_q: vec![f64::NAN; FUSELAGE_COORDINATES + 2 * n],
+            orientation_angles: vec![f64::NAN; FUSELAGE_COORDINATES - ROLL + 2 * n],
         }
     }
 
@@ -224,7 +226,7 @@ impl Kinematics {
             angular_acceleration,
             ..self.bodies[0]
         };
-        if self.orientation_q != q {
+        if self.orientation_angles != q[ROLL..] {
             self.orient(mounts, q);
         }
         let attitude = self.orientations.attitude;
@@ -288,6 +290,6 @@ impl Kinematics {
                 *u = unit(angle);
             }
         }
-        self.orientation_q.copy_from_slice(q);
+        self.orientation_angles.copy_from_slice(&q[ROLL..]);
     }
 }
