@@ -1,6 +1,7 @@
-//! The landing metrics of LANDING.md §6, held over the run and updated after
-//! every accepted integrator step (a discrete state, saved with the
-//! simulation).
+//! The landing metrics of LANDING.md §6, held over the run (a discrete
+//! state, saved with the simulation): updated at every reported time, at
+//! every accepted integrator step's end, and inside each step at most a
+//! quarter step apart (`LandingPlant::accept_in_step`).
 //!
 //! ```text
 //! landing.touchdownTime   first t with a foot in contact (-1 before)

@@ -23,8 +23,8 @@
 //! The default landing (LANDING.md §7: 0.5 m/s onto a still level deck,
 //! PRB 3R legs; `tests/landing_simulation.rs`): touchdown at 62 ms, the
 //! fuselage 72.8 mm clear of the deck at the lowest, stress ratio 0.33,
-//! peak foot force 436 N over the integrator's steps (431 N in 1 ms
-//! samples; both feet together 4.2 times the weight), at rest after about
+//! peak foot force 437 N held (sampled at most a quarter step apart; 431 N
+//! in 1 ms samples; both feet together 4.2 times the weight), at rest after about
 //! 0.5 s with 103.1 N on each foot and the feet spread outward by the legs'
 //! bending. The prototype of LANDING.md §8 found about 7 cm, 0.3 and
 //! 430 N.

@@ -293,7 +293,9 @@ impl Default for LandingParams {
             // peaks of the landing come in short steps. 0.05 s against
             // 0.01 s: 719 steps instead of 1012 for the default landing,
             // positions within 9e-8 m of a run at tolerance 1e-12 either
-            // way, peaks equal to 5 digits (`benches/landing.rs`).
+            // way, peaks equal to 5 digits (`benches/landing.rs`; measured
+            // with the bristles weighted against the leg length, before
+            // the foot's diameter took its place: 491 steps now).
             solver: SolverParams {
                 relative_tolerance: 1e-6,
                 absolute_tolerance: 1e-6,

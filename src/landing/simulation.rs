@@ -7,8 +7,10 @@
 //!
 //! The integrator is [`Rodas4`] (`solver::stiff`); after every accepted
 //! step it calls the plant's `StiffSystem::accepted_step`, which updates
-//! the metrics and, with `controller.engage = 1`, sets the engage time at
-//! the first step that ends with a foot on the deck.
+//! the metrics (at the step's end and, on its dense output, at the quarter
+//! points between: `LandingPlant::accept_in_step`) and, with
+//! `controller.engage = 1`, sets the engage time at the first step that
+//! ends with a foot on the deck.
 //!
 //! Two ways to advance:
 //!
@@ -20,14 +22,14 @@
 //!   nothing that `f` depends on (the inputs as functions of time, the
 //!   parameters, the engage time) has changed since the last advance: the
 //!   next call continues from the integrator's own point, so a master
-//!   stepping an unchanged model at 1 ms pays for the ~7 ms steps the
+//!   stepping an unchanged model at 1 ms pays for the ~10 ms steps the
 //!   landing needs rather than for 1-ms steps. After a change it
 //!   restarts from the reported state and lands on the end time exactly,
 //!   as `advance_to` does (an input that changes at every communication
 //!   point gains nothing from a step past it). The discrete states follow
-//!   the reported time: the metrics take the sample at each reported time
-//!   and at each step's end once the reported time has passed it, never
-//!   one from ahead of it.
+//!   the reported time: the metrics take the sample at each reported
+//!   time, and those inside a step and at its end once the reported time
+//!   has passed them, never one from ahead of it.
 
 use super::inputs::LandingInputs;
 use super::metrics::LandingMetrics;

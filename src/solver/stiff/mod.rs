@@ -113,7 +113,10 @@
 //! `solver.maxStep` 0.05 s and `atol` 1e-6: PRB 3R 716 steps in 8.9 ms
 //! (23.3 ms with the difference Jacobian and the full matrix at 1012
 //! steps), uniform N = 3 / 5 / 10 / 20 in 8.9 / 13.8 / 32 / 116 ms
-//! (24 / 46 / 179 / 1194 ms before).
+//! (24 / 46 / 179 / 1194 ms before). With the bristle states weighted
+//! against the foot's diameter instead of the leg length (`LandingPlant`'s
+//! tolerance factors; the bristles had set seven steps in ten): PRB 3R 491
+//! steps in 6.4 ms, uniform N = 3 / 5 / 10 / 20 in 6.2 / 9.7 / 22 / 67 ms.
 //!
 //! # Use
 //!
