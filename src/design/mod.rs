@@ -62,7 +62,7 @@ pub fn max_tip_slope(
 /// `θ₀ = min(θ₀,max, θ₀*)`: the [`max_tip_slope`] the stress allows, or the
 /// slope `θ₀*` at which the pose is steepest when the link may bend further
 /// (a flexible material: bending past `θ₀*` only flattens the gear again).
-/// The same pose as [`GearLimits::steepest`], so the design report, the CLI
+/// The same pose as [`report::GearLimits::steepest`], so the design report, the CLI
 /// and FlexGear.fmu's `gear.maxGroundAngle` agree.
 ///
 /// `rigid_offset` is L₀ \[m\], the horizontal offset from the fuselage centre

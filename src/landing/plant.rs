@@ -462,17 +462,17 @@ impl LandingPlant {
     /// [`AcceptedStep::sample_times`] after `since` (the last point they
     /// took: the step's start, or a communication point inside the step)
     /// as keep their samples at most a quarter step apart, on the dense
-    /// output ([`LandingPlant::sample_inside`]).
+    /// output. So the held peaks are sampled at most `h/4` apart inside
+    /// every step `h`, whatever the communication grid, and a peak is
+    /// missed by at most about a sixteenth of what the steps' ends alone
+    /// could miss; communication points closer than that (1 ms against the
+    /// default landing's steps of 10 ms) take no extra samples.
     pub fn accept_in_step(&mut self, since: f64, t: f64, y: &[f64], step: &AcceptedStep<'_>) {
         self.update_discrete(t, y, Some((step, since)));
     }
 
     /// The metrics at [`AcceptedStep::samples_between`] `since` and `t`, in
-    /// order. So the held peaks are sampled at most `h/4` apart inside
-    /// every step `h`, whatever the communication grid, and a peak is
-    /// missed by at most about a sixteenth of what the steps' ends alone
-    /// could miss; communication points closer than that (1 ms against the
-    /// default landing's steps of 10 ms) take no extra samples.
+    /// order.
     fn sample_inside(&mut self, step: &AcceptedStep<'_>, since: f64, t: f64) {
         let mut scratch = std::mem::take(&mut self.scratch);
         for time in step.samples_between(since, t) {
