@@ -18,10 +18,11 @@ SOLVER = {"solver.relativeTolerance": RELATIVE, "solver.absoluteTolerance": ABSO
 STATE_ERROR = ABSOLUTE + RELATIVE * 0.5
 # Different communication points restart the integrator at different times, so two runs differ by
 # their global errors, a few local errors over this damped landing. Measured over the grids below:
-# at most 0.20 of the bounds computed with a factor 1 (maxStressRatio, 10 ms steps), 0.16
-# (maxNormalForce), 0.09 (touchdownTime), below 0.01 for the lengths, angles and rates; a
-# grid-dependent bug (an input held, a time drift, a metric sampled at communication points) is
-# far above (the held deck below: 60 bounds of peak force, 1800 bounds of slide).
+# at most 0.36 of the bounds computed with a factor 1 (maxStressRatio), 0.11 (maxNormalForce),
+# 0.03 (fuselage.y, deckClearance, maxSpread), below 0.01 for the other lengths, angles, rates and
+# the touchdown time; a grid-dependent bug (an input held, a time drift, a metric sampled at
+# communication points only) is far above (the held deck below: 60 bounds of peak force, 1800
+# bounds of slide).
 GLOBAL_ERROR_FACTOR = 3.0
 
 D = spec.DEFAULTS
