@@ -95,6 +95,66 @@ impl Deck {
     }
 }
 
+/// The normal contact of one foot at one instant: where it touches and
+/// how hard, without the friction (what the landing metrics sample).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NormalContact {
+    /// `g` \[m\].
+    pub gap: f64,
+    /// `δ` \[m\].
+    pub penetration: f64,
+    /// `δ̇` \[m/s\].
+    pub penetration_rate: f64,
+    /// `P` \[m\] (absolute).
+    pub point: Vector2<f64>,
+    /// `v_D(P)` \[m/s\].
+    pub deck_velocity: Vector2<f64>,
+    /// `v_t` \[m/s\].
+    pub slip_velocity: f64,
+    /// `F_n` \[N\].
+    pub normal_force: f64,
+}
+
+impl NormalContact {
+    /// The normal contact of a foot centred at `centre` (absolute) moving
+    /// at `velocity`.
+    pub fn new(
+        contact: &ContactParams,
+        radius: f64,
+        deck: &Deck,
+        centre: &Vector2<f64>,
+        velocity: &Vector2<f64>,
+    ) -> Self {
+        let (tangent, normal) = (deck.tangent(), deck.normal());
+        let gap = deck.height(centre) - radius;
+        let penetration = (-gap).max(0.0);
+        let point = centre - radius * normal;
+        let deck_velocity = deck.point_velocity(&point);
+        let relative = velocity - deck_velocity;
+        let penetration_rate = -relative.dot(&normal);
+        let normal_force = if penetration > 0.0 {
+            let blend = (penetration / contact.transition_depth).min(1.0);
+            (contact.stiffness * penetration + contact.damping * blend * penetration_rate).max(0.0)
+        } else {
+            0.0
+        };
+        NormalContact {
+            gap,
+            penetration,
+            penetration_rate,
+            point,
+            deck_velocity,
+            slip_velocity: relative.dot(&tangent),
+            normal_force,
+        }
+    }
+
+    /// `inContact`: the foot penetrates the deck.
+    pub fn in_contact(&self) -> bool {
+        self.penetration > 0.0
+    }
+}
+
 /// Contact and friction of one foot at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FootContact {
@@ -134,21 +194,16 @@ impl FootContact {
         velocity: &Vector2<f64>,
         z: f64,
     ) -> Self {
-        let (tangent, normal) = (deck.tangent(), deck.normal());
-        let gap = deck.height(centre) - radius;
-        let penetration = (-gap).max(0.0);
-        let point = centre - radius * normal;
-        let deck_velocity = deck.point_velocity(&point);
-        let relative = velocity - deck_velocity;
-        let penetration_rate = -relative.dot(&normal);
-        let slip_velocity = relative.dot(&tangent);
+        let NormalContact {
+            gap,
+            penetration,
+            penetration_rate,
+            point,
+            deck_velocity,
+            slip_velocity,
+            normal_force,
+        } = NormalContact::new(contact, radius, deck, centre, velocity);
         let in_contact = penetration > 0.0;
-        let normal_force = if in_contact {
-            let blend = (penetration / contact.transition_depth).min(1.0);
-            (contact.stiffness * penetration + contact.damping * blend * penetration_rate).max(0.0)
-        } else {
-            0.0
-        };
         let (bristle_rate, friction_force) = if friction.is_on() {
             let (mu_s, mu_c) = (friction.static_coefficient, friction.coulomb);
             let ratio = slip_velocity / friction.stribeck_velocity;
@@ -164,7 +219,7 @@ impl FootContact {
         } else {
             (0.0, 0.0)
         };
-        let force = normal_force * normal + friction_force * tangent;
+        let force = normal_force * deck.normal() + friction_force * deck.tangent();
         FootContact {
             gap,
             penetration,

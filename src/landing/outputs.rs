@@ -23,6 +23,7 @@
 //! the reverse is what they exert on it. The belt's moment `M_i` and its
 //! reaction `-M_i` are both inside that interaction, so they do not appear.
 
+use super::contact::{Deck, NormalContact};
 use super::kinematics::{cross, ROLL, X, Y};
 use super::metrics::Sample;
 use super::plant::{LandingError, LandingPlant, Layout};
@@ -178,26 +179,46 @@ impl LandingPlant {
         }
     }
 
-    /// What the landing metrics read at `(t, y)`.
+    /// What the landing metrics read at `(t, y)`: the bodies moved there
+    /// (with `q̈ = 0`) and the feet's normal contacts, at a fraction of an
+    /// evaluation's cost (no friction, wrenches, `M` or solve; what every
+    /// communication point pays). `M`, `Q`, the last evaluation and the
+    /// linearization are left as they were.
     pub fn sample(&mut self, t: f64, y: &[f64]) -> Sample {
-        self.observe(t, y);
-        let e = *self.evaluation();
+        self.update_kinematics(y);
+        let deck = self.inputs.deck(t);
+        let centre = Vector2::new(y[X], y[Y]);
+        let feet = [0, 1].map(|leg| {
+            let foot = self.kinematics().foot(leg).centre;
+            NormalContact::new(
+                &self.params.contact,
+                self.params.foot.radius,
+                &deck,
+                &(centre + foot.position),
+                &foot.velocity,
+            )
+        });
         Sample {
             time: t,
-            in_contact: e.feet.map(|f| f.in_contact()),
-            deck_coordinates: e.feet.map(|f| e.deck.along(&f.point)),
-            normal_forces: e.feet.map(|f| f.normal_force),
+            in_contact: feet.map(|f| f.in_contact()),
+            deck_coordinates: feet.map(|f| deck.along(&f.point)),
+            normal_forces: feet.map(|f| f.normal_force),
             stress_ratios: [0, 1].map(|leg| self.leg_outputs(leg, y).stress_ratio),
-            roll_error: e.levelling.error,
-            roll_relative_to_deck: y[ROLL] - e.deck.roll,
-            deck_clearance: self.deck_clearance(y),
+            roll_error: y[ROLL] - self.controller.desired(&self.inputs, t).roll,
+            roll_relative_to_deck: y[ROLL] - deck.roll,
+            deck_clearance: self.clearance_above(&deck, y),
         }
     }
 
     /// `fuselage.deckClearance` at state `y` for the deck of the last
     /// evaluation.
     pub fn deck_clearance(&self, y: &[f64]) -> f64 {
-        self.evaluation().deck.height(&Vector2::new(y[X], y[Y])) - self.params.fuselage.radius
+        self.clearance_above(&self.evaluation().deck, y)
+    }
+
+    /// `fuselage.deckClearance` at state `y` above `deck`.
+    fn clearance_above(&self, deck: &Deck, y: &[f64]) -> f64 {
+        deck.height(&Vector2::new(y[X], y[Y])) - self.params.fuselage.radius
     }
 
     /// Every output at `(t, y)`.

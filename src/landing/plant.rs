@@ -328,18 +328,6 @@ impl LandingPlant {
         ]
     }
 
-    /// The bodies at `y` (with `q̈ = 0`) and what acts on them there:
-    /// the deck, the contacts, the command, the thrust and the powers,
-    /// into [`LandingPlant::evaluation`]. Everything of
-    /// [`LandingPlant::evaluate`] but the wrenches, `M` and the solve, at a
-    /// fraction of its cost: what the landing metrics sample at every
-    /// communication point. `M`, `Q` and the linearization held at the
-    /// last evaluation are left as they were.
-    pub fn observe(&mut self, t: f64, y: &[f64]) {
-        self.move_bodies(y, None);
-        self.evaluation = self.loads(t, y);
-    }
-
     /// The deck, contacts, command, thrust and powers at `(t, y)` for the
     /// bodies where the last [`LandingPlant::move_bodies`] left them.
     fn loads(&self, t: f64, y: &[f64]) -> Evaluation {
@@ -483,7 +471,8 @@ impl LandingPlant {
         self.scratch = scratch;
     }
 
-    /// Both leave the plant observed at `(t, y)` ([`LandingPlant::observe`]).
+    /// Both take the metrics' samples ([`LandingPlant::sample`]); the last
+    /// evaluation and the linearization stay as they were.
     fn update_discrete(&mut self, t: f64, y: &[f64], step: Option<(&AcceptedStep<'_>, f64)>) {
         let airborne = !self.metrics.touched_down();
         if let Some((step, since)) = step {
@@ -498,9 +487,6 @@ impl LandingPlant {
             if let Some(touchdown) = touchdown.filter(|&time| time <= t) {
                 self.metrics.touchdown_time = touchdown;
             }
-            // The search moved the bodies: the plant is left observed at
-            // `(t, y)`, as the sample left it.
-            self.observe(t, y);
         }
         if self.engaged_at.is_none()
             && self.params.activation.engage == Engage::AtTouchdown

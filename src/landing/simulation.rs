@@ -109,7 +109,7 @@ pub struct LandingSimulation {
     /// inputs, parameters and engage time in force:
     /// [`LandingSimulation::outputs`] made it and reads it again instead of
     /// evaluating the same point twice. (The discrete update at a
-    /// communication point only observes the plant, which costs a fraction
+    /// communication point only samples the metrics, which costs a fraction
     /// of an evaluation: an importer that reads no output that needs one
     /// pays for none.)
     outputs_evaluated: bool,

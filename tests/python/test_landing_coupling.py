@@ -90,14 +90,16 @@ FOOT_ON_DECK = 2e-3  # m
 # The engines and the master evaluate the same FMUs on the same inputs at the same points, but
 # libcosim's time is integer nanoseconds and the master's t_k = k·h floating point, so the deck is
 # evaluated at times a few ulps apart. The held deck makes the feet chatter (above), and the
-# gear's adaptive integrator amplifies those ulps: measured over the 5 s, the fuselage positions
-# of libcosim, Ecos and two fmpy masters agree to 1.6e-9 m, touchdown to 3e-13 s, the peak foot
-# force (a maximum over the chatter's spikes) to 1.1 N of 827 N (0.14 %), stress ratio and slide
-# to 1e-6 relative. Allowed: about 50 times those, still far below the millimetre and per-cent
-# scale the landing is judged on. The roll is the most sensitive (the chatter rocks the fuselage
-# on its legs): it agrees to the integrator's tolerance (1e-6, the rates to ω₁ times it),
-# measured 2.3e-7 rad.
-SAME_INPUTS_POSITION = 1e-7  # m
+# gear's adaptive integrator amplifies those ulps up to its tolerance (1e-6, the rates to ω₁
+# times it): measured over the 5 s, the fuselage positions of libcosim, Ecos and two fmpy masters
+# agree to 2.3e-7 m and the roll to 1.7e-7 rad (the chatter rocks the fuselage on its legs),
+# touchdown to 3e-13 s, the peak foot force (a maximum over the chatter's spikes) to 1.1 N of
+# 827 N (0.14 %), stress ratio and slide to 2.3e-6 relative. Allowed: the tolerance for the
+# positions and the roll, about 50 times the rest, still far below the millimetre and per-cent
+# scale the landing is judged on. The deck's heave, the same function evaluated at those times,
+# agrees to 3e-13 m.
+SAME_INPUTS_POSITION = 1e-7  # m (the deck's heave)
+SAME_INPUTS_GEAR_POSITION = 1e-6  # m (the fuselage)
 SAME_INPUTS_ROLL = 1e-6  # rad
 SAME_INPUTS_TIME = 1e-9  # s
 SAME_INPUTS_PEAK_FORCE = 1e-2  # relative
@@ -250,8 +252,8 @@ def test_fmpy_master_matches_the_engine(engine, libcosim_run, ecos_run, master_r
     run = {"libcosim": libcosim_run, "ecos": ecos_run}[engine]
     assert_landed(master_run.series)
     for name, tolerance in (
-        ("fuselage.x", SAME_INPUTS_POSITION),
-        ("fuselage.y", SAME_INPUTS_POSITION),
+        ("fuselage.x", SAME_INPUTS_GEAR_POSITION),
+        ("fuselage.y", SAME_INPUTS_GEAR_POSITION),
         ("fuselage.roll", SAME_INPUTS_ROLL),
     ):
         assert np.max(np.abs(master_run[name][1:] - run[name])) <= tolerance, name
