@@ -84,10 +84,12 @@ impl Conditions {
 
     /// Whether `f` is the same function of `(t, y)` under these as under
     /// those of `plant` (compared in place: a steady step copies nothing).
-    fn hold_for(&self, plant: &LandingPlant) -> bool {
-        self.inputs.same_signals(&plant.inputs)
-            && self.params == plant.params
-            && self.engaged_at == plant.engaged_at
+    /// The inputs and parameters are compared only when `settings_touched`
+    /// says they may have changed since these were taken or last compared.
+    fn hold_for(&self, plant: &LandingPlant, settings_touched: bool) -> bool {
+        self.engaged_at == plant.engaged_at
+            && (!settings_touched
+                || self.inputs.same_signals(&plant.inputs) && self.params == plant.params)
     }
 }
 
@@ -113,6 +115,13 @@ pub struct LandingSimulation {
     /// of an evaluation: an importer that reads no output that needs one
     /// pays for none.)
     outputs_evaluated: bool,
+    /// The inputs or the tunable parameters may have changed since the
+    /// last interpolating advance compared them with its conditions: set
+    /// by every way to change them ([`LandingSimulation::inputs_mut`], the
+    /// `set_*` methods), so that a step with nothing set compares nothing
+    /// (it would read about 1 KB an importer's step has evicted from the
+    /// cache). A set that leaves a value as it was still changes nothing.
+    settings_touched: bool,
 }
 
 /// The integrator's settings from `solver.*`.
@@ -150,6 +159,7 @@ impl LandingSimulation {
             conditions: None,
             ahead: None,
             outputs_evaluated: false,
+            settings_touched: true,
         };
         simulation.reinitialize();
         Ok(simulation)
@@ -193,6 +203,7 @@ impl LandingSimulation {
             conditions: snapshot.conditions,
             ahead: None,
             outputs_evaluated: false,
+            settings_touched: true,
         };
         if let Some((ahead, step)) = snapshot.ahead {
             let fits = step.t == simulation.time
@@ -268,6 +279,7 @@ impl LandingSimulation {
     /// The inputs may change between advances (`Signal::set`, `Signal::continue_with_derivative`).
     pub fn inputs_mut(&mut self) -> &mut LandingInputs {
         self.outputs_evaluated = false;
+        self.settings_touched = true;
         &mut self.plant.inputs
     }
 
@@ -290,6 +302,7 @@ impl LandingSimulation {
     pub fn set_controller(&mut self, gains: ControllerParams) -> Result<(), ParamError> {
         gains.validate()?;
         self.outputs_evaluated = false;
+        self.settings_touched = true;
         self.plant.params.controller = gains;
         self.plant.controller.gains = gains;
         Ok(())
@@ -307,6 +320,7 @@ impl LandingSimulation {
         params.reference = reference;
         params.validate()?;
         self.outputs_evaluated = false;
+        self.settings_touched = true;
         self.plant.params.reference = reference;
         self.plant.controller.reference = reference;
         Ok(())
@@ -318,6 +332,7 @@ impl LandingSimulation {
         self.integrator
             .set_tolerances(tolerances(&solver))
             .expect(VALIDATED);
+        self.settings_touched = true;
         self.plant.params.solver = solver;
         Ok(())
     }
@@ -340,10 +355,11 @@ impl LandingSimulation {
     pub fn advance_interpolating(&mut self, end: f64) -> Result<(), SolverError<LandingError>> {
         self.check_end(end)?;
         self.outputs_evaluated = false;
+        let touched = std::mem::replace(&mut self.settings_touched, false);
         let steady = self
             .conditions
             .as_ref()
-            .is_some_and(|c| c.hold_for(&self.plant));
+            .is_some_and(|c| c.hold_for(&self.plant, touched));
         if !steady {
             self.conditions = Some(Conditions::of(&self.plant));
             self.restart_at_report();
