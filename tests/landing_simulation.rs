@@ -604,3 +604,36 @@ fn the_held_peaks_do_not_depend_on_the_communication_grid() {
         );
     }
 }
+
+/// At every reported point the held peaks are at least the outputs they
+/// hold there (the metrics sample each reported point with the outputs'
+/// own formulas), so a plot of `landing.maxNormalForce` never dips below
+/// `footR.normalForce`.
+#[test]
+fn held_peaks_are_never_below_the_outputs_they_hold() {
+    let mut p = LandingParams::default();
+    p.init.roll = 0.05;
+    let mut sim = LandingSimulation::new(p, 0.0).unwrap();
+    let mut touched = 0;
+    interpolate_to(&mut sim, 0.5, |sim| {
+        let metrics = *sim.metrics();
+        let outputs = sim.clone().outputs().unwrap();
+        for (foot, leg) in outputs.feet.iter().zip(&outputs.legs) {
+            assert!(
+                foot.normal_force <= metrics.max_normal_force,
+                "t = {}",
+                sim.time()
+            );
+            assert!(
+                leg.stress_ratio <= metrics.max_stress_ratio,
+                "t = {}",
+                sim.time()
+            );
+            touched += usize::from(foot.in_contact);
+        }
+        if metrics.touched_down() {
+            assert!(outputs.control_error.abs() <= metrics.max_roll_error);
+        }
+    });
+    assert!(touched > 0, "the feet reached the deck");
+}
