@@ -1,5 +1,7 @@
 //! Bad inputs give an error naming the quantity, not a number.
 
+mod design_support;
+
 use std::f64::consts::PI;
 
 use flexgear::design::prb3r::{SolverSettings, SU_2009};
@@ -75,24 +77,8 @@ fn huge_loads_are_refused() {
 /// upper bound of `f64::MAX` written out in 309 digits.
 #[test]
 fn gear_report_refuses_negative_weight_and_states_the_kt_rule() {
-    use flexgear::design::flexure_hinge::HingeFormula;
-    use flexgear::design::materials::material;
     use flexgear::design::report::{design_gear, GearDesignInput};
-    let input = GearDesignInput {
-        material: *material("ti13").unwrap(),
-        safety_factor: 1.0,
-        length: 0.2,
-        thickness: 0.002,
-        width: 0.02,
-        links: 2,
-        rigid_offset: 0.2,
-        weight: 50.0,
-        ground_angle: 0.0,
-        hinge_formula: HingeFormula::ParosWeisbordExact,
-        hinge_thickness_ratio: 0.5,
-        hinge_stress_concentration: 1.0,
-        belt: None,
-    };
+    let input = design_support::paper_gear("ti13");
     assert!(design_gear(&input).is_ok());
     let err = design_gear(&GearDesignInput {
         weight: -5.0,

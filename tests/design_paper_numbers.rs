@@ -1,5 +1,8 @@
 //! The paper's numbers (§4.6, Fig. 22a) at l/t = 100, S.F. = 1, L₀ = l.
 
+mod design_support;
+
+use design_support::{paper_gear, LENGTH, THICKNESS};
 use flexgear::design::materials::material;
 use flexgear::design::{max_ground_angle, max_tip_slope};
 
@@ -7,9 +10,6 @@ use flexgear::design::{max_ground_angle, max_tip_slope};
 const TIP_SLOPE_ROUNDING: f64 = 0.005;
 /// The spec's acceptance band on the ground angle (L₀ is not printed in the paper).
 const GROUND_ANGLE_BAND_DEG: f64 = 0.6;
-
-const LENGTH: f64 = 0.2;
-const THICKNESS: f64 = LENGTH / 100.0;
 
 /// `θ₀,max` and `γ_g,max` [rad] of material `key` at the file's sizes, S.F. = 1, L₀ = l.
 fn slope_and_ground_angle(key: &str) -> (f64, f64) {
@@ -85,12 +85,10 @@ const SCAN_RESOLUTION: f64 = 1e-6;
 /// limited by its stress. Both agree with the design report's limits.
 #[test]
 fn max_ground_angle_is_the_peak_of_the_pose() {
-    use flexgear::design::flexure_hinge::HingeFormula;
     use flexgear::design::ground_angle::symmetric_gear_pose;
     use flexgear::design::prb1r::END_MOMENT;
-    use flexgear::design::report::{gear_limits, GearDesignInput};
+    use flexgear::design::report::gear_limits;
     for key in ["polypropylene", "ti13"] {
-        let m = material(key).unwrap();
         let (slope, angle) = slope_and_ground_angle(key);
         let scanned = (1..=SCAN_STEPS)
             .map(|k| slope * k as f64 / SCAN_STEPS as f64)
@@ -110,21 +108,7 @@ fn max_ground_angle_is_the_peak_of_the_pose() {
             "{key}: {angle} against {scanned}"
         );
         // gear_limits reads the material, sizes and offset only.
-        let input = GearDesignInput {
-            material: *m,
-            safety_factor: 1.0,
-            length: LENGTH,
-            thickness: THICKNESS,
-            width: 0.02,
-            links: 2,
-            rigid_offset: LENGTH,
-            weight: 50.0,
-            ground_angle: 0.0,
-            hinge_formula: HingeFormula::ParosWeisbordExact,
-            hinge_thickness_ratio: 0.5,
-            hinge_stress_concentration: 1.0,
-            belt: None,
-        };
-        assert_eq!(angle, gear_limits(&input).unwrap().max_ground_angle());
+        let limits = gear_limits(&paper_gear(key)).unwrap();
+        assert_eq!(angle, limits.max_ground_angle());
     }
 }
