@@ -192,7 +192,7 @@ fn press(plant: &mut LandingPlant, t: f64, y: &mut [f64], depth: f64) {
     plant.outputs(t, y).unwrap();
     let deck = plant.evaluation().deck;
     let lowest = (0..2)
-        .map(|leg| plant.evaluation().feet[leg].gap)
+        .map(|leg| plant.evaluation().feet[leg].normal.gap)
         .fold(f64::INFINITY, f64::min);
     let shift = (lowest + depth) * deck.normal();
     y[X] -= shift.x;

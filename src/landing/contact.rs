@@ -158,18 +158,8 @@ impl NormalContact {
 /// Contact and friction of one foot at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FootContact {
-    /// `g` \[m\].
-    pub gap: f64,
-    /// `δ` \[m\].
-    pub penetration: f64,
-    /// `δ̇` \[m/s\].
-    pub penetration_rate: f64,
-    /// `P` \[m\] (absolute).
-    pub point: Vector2<f64>,
-    /// `v_t` \[m/s\].
-    pub slip_velocity: f64,
-    /// `F_n` \[N\].
-    pub normal_force: f64,
+    /// Where it touches and how hard.
+    pub normal: NormalContact,
     /// `F_t` \[N\] along `τ̂`.
     pub friction_force: f64,
     /// `ż` \[m/s\].
@@ -194,22 +184,20 @@ impl FootContact {
         velocity: &Vector2<f64>,
         z: f64,
     ) -> Self {
+        let normal = NormalContact::new(contact, radius, deck, centre, velocity);
         let NormalContact {
-            gap,
             penetration,
             penetration_rate,
-            point,
-            deck_velocity,
             slip_velocity,
             normal_force,
-        } = NormalContact::new(contact, radius, deck, centre, velocity);
-        let in_contact = penetration > 0.0;
+            ..
+        } = normal;
         let (bristle_rate, friction_force) = if friction.is_on() {
             let (mu_s, mu_c) = (friction.static_coefficient, friction.coulomb);
             let ratio = slip_velocity / friction.stribeck_velocity;
             let mu = mu_c + (mu_s - mu_c) * (-ratio * ratio).exp();
             let z_rate = slip_velocity - friction.sigma0 * slip_velocity.abs() * z / mu;
-            let viscous = if in_contact {
+            let viscous = if normal.in_contact() {
                 friction.sigma2 * slip_velocity
             } else {
                 0.0
@@ -221,23 +209,13 @@ impl FootContact {
         };
         let force = normal_force * deck.normal() + friction_force * deck.tangent();
         FootContact {
-            gap,
-            penetration,
-            penetration_rate,
-            point,
-            slip_velocity,
-            normal_force,
+            normal,
             friction_force,
             bristle_rate,
             force,
             dissipation: (normal_force - contact.stiffness * penetration) * penetration_rate
                 - friction_force * slip_velocity,
-            deck_power: force.dot(&deck_velocity),
+            deck_power: force.dot(&normal.deck_velocity),
         }
-    }
-
-    /// `inContact`: the foot penetrates the deck.
-    pub fn in_contact(&self) -> bool {
-        self.penetration > 0.0
     }
 }

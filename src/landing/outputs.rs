@@ -234,17 +234,17 @@ impl LandingPlant {
         let g = self.params.gravity;
         let centre = Vector2::new(y[X], y[Y]);
         let feet = [0, 1].map(|leg| {
-            let contact = &e.feet[leg];
+            let (contact, normal) = (&e.feet[leg], &e.feet[leg].normal);
             let position = centre + self.kinematics().foot(leg).centre.position;
             FootOutputs {
-                normal_force: contact.normal_force,
+                normal_force: normal.normal_force,
                 friction_force: contact.friction_force,
-                penetration: contact.penetration,
-                slip_velocity: contact.slip_velocity,
-                in_contact: contact.in_contact(),
+                penetration: normal.penetration,
+                slip_velocity: normal.slip_velocity,
+                in_contact: normal.in_contact(),
                 position_x: position.x,
                 position_y: position.y,
-                deck_coordinate: e.deck.along(&contact.point),
+                deck_coordinate: e.deck.along(&normal.point),
             }
         });
         let legs = [0, 1].map(|leg| self.leg_outputs(leg, y));
@@ -270,7 +270,7 @@ impl LandingPlant {
         let contact_potential: f64 = e
             .feet
             .iter()
-            .map(|f| 0.5 * self.params.contact.stiffness * f.penetration.powi(2))
+            .map(|f| 0.5 * self.params.contact.stiffness * f.normal.penetration.powi(2))
             .sum();
         let potential = gravity_potential + springs + contact_potential;
 
