@@ -17,7 +17,8 @@
 //! - [`design`]: the paper's design calculations (docs/DESIGN.md);
 //! - [`landing`]: the landing model `FlexGearLanding` (docs/LANDING.md): free
 //!   fuselage, PRB chains, deck contact and friction, levelling loop, on the
-//!   stiff integrator of [`solver::stiff`].
+//!   stiff integrator of [`solver::stiff`];
+//! - [`trig`]: the sine and cosine of the landing's kinematics.
 
 mod dense;
 pub mod design;
@@ -25,3 +26,4 @@ pub mod landing;
 pub mod model;
 pub mod simulation;
 pub mod solver;
+pub mod trig;

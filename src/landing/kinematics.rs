@@ -44,7 +44,7 @@ pub const RIGID_BODIES: usize = 3;
 
 /// `u(φ) = (cos φ, sin φ)`.
 pub fn unit(angle: f64) -> Vector2<f64> {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = crate::trig::sin_cos(angle);
     Vector2::new(c, s)
 }
 
@@ -278,7 +278,10 @@ impl Kinematics {
 
     /// The sines and cosines of `q`: [`Orientations`].
     fn orient(&mut self, mounts: &[Mount; 2], q: &[f64]) {
-        self.orientations.attitude = nalgebra::Rotation2::new(q[ROLL]);
+        let roll = unit(q[ROLL]);
+        self.orientations.attitude = nalgebra::Rotation2::from_matrix_unchecked(
+            nalgebra::Matrix2::new(roll.x, -roll.y, roll.y, roll.x),
+        );
         let joints = self.joint_count;
         for (leg, mount) in mounts.iter().enumerate() {
             let mut angle = q[ROLL] + mount.axis_angle;
