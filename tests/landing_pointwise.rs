@@ -65,6 +65,34 @@ fn mass_matrix_is_symmetric_positive_definite() {
     }
 }
 
+#[test]
+fn the_feet_alone_move_as_the_whole_update_moves_them() {
+    // `LandingPlant::feet_at` (what the metrics sample) walks the chains in
+    // the update's own operations: the same values bit for bit, and the
+    // bodies left where they were.
+    let mut rng = Random::new(2);
+    for params in chains() {
+        let mut plant = LandingPlant::new(&params).unwrap();
+        for _ in 0..SAMPLES {
+            let y = random_state(&plant, &mut rng);
+            let elsewhere = random_state(&plant, &mut rng);
+            plant.update_kinematics(&elsewhere);
+            let before = plant.kinematics().clone();
+            let feet = plant.feet_at(&y);
+            assert_eq!(plant.kinematics(), &before, "feet_at moved the bodies");
+            plant.update_kinematics(&y);
+            for (leg, foot) in feet.iter().enumerate() {
+                let body = plant.kinematics().foot(leg).centre;
+                assert_eq!(
+                    (foot.position, foot.velocity),
+                    (body.position, body.velocity),
+                    "foot {leg} at y = {y:?}"
+                );
+            }
+        }
+    }
+}
+
 /// Central differences of the bodies' positions with step `h` along `q̇`:
 /// truncation O(h²) ≈ 1e-12 of the velocities, rounding 1e-16/h ≈ 1e-10.
 const POSITION_STEP: f64 = 1e-6;

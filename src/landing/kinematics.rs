@@ -48,6 +48,12 @@ pub fn unit(angle: f64) -> Vector2<f64> {
     Vector2::new(c, s)
 }
 
+/// `A(θ)`: the rotation by `θ`.
+fn rotation(angle: f64) -> nalgebra::Rotation2<f64> {
+    let u = unit(angle);
+    nalgebra::Rotation2::from_matrix_unchecked(nalgebra::Matrix2::new(u.x, -u.y, u.y, u.x))
+}
+
 /// Planar cross product `a × b` (the z component).
 pub fn cross(a: &Vector2<f64>, b: &Vector2<f64>) -> f64 {
     a.x * b.y - a.y * b.x
@@ -70,6 +76,13 @@ impl Point {
             acceleration: self.acceleration + acceleration * rotate_quarter(d) - rate * rate * d,
         }
     }
+}
+
+/// Position (relative to `C`) and absolute velocity of a foot.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FootMotion {
+    pub position: Vector2<f64>,
+    pub velocity: Vector2<f64>,
 }
 
 /// One rigid body: its constants and its motion.
@@ -276,12 +289,46 @@ impl Kinematics {
         }
     }
 
+    /// The feet's positions and velocities at `q`, `q̇`: the walk of
+    /// [`Kinematics::update`] to the foot alone, in the same operations (so
+    /// bit for bit the same values), without the bodies' centres, the
+    /// accelerations or the stored orientations, which it leaves as they
+    /// were: what the landing metrics' samples read, at half an update's
+    /// cost.
+    pub fn feet(
+        &self,
+        mounts: &[Mount; 2],
+        chain: &Chain,
+        q: &[f64],
+        qd: &[f64],
+    ) -> [FootMotion; 2] {
+        let attitude = rotation(q[ROLL]);
+        let rate = qd[ROLL];
+        let centre = Vector2::new(qd[X], qd[Y]);
+        [0, 1].map(|leg| {
+            let mount = &mounts[leg];
+            let root = attitude * mount.root;
+            let stub = (attitude * mount.axis) * chain.stub_length;
+            let mut foot = FootMotion {
+                position: root + stub,
+                velocity: centre + rate * rotate_quarter(root) + rate * rotate_quarter(stub),
+            };
+            let (mut angle, mut omega) = (q[ROLL] + mount.axis_angle, rate);
+            for j in 0..self.joint_count {
+                let k = self.coordinate(leg, j);
+                angle += q[k];
+                omega += qd[k];
+                let link = unit(angle) * (chain.segment_lengths[j] / 2.0) * 2.0;
+                foot.position += link;
+                foot.velocity += omega * rotate_quarter(link);
+            }
+            foot
+        })
+    }
+
     /// The sines and cosines of `q`: [`Orientations`].
     fn orient(&mut self, mounts: &[Mount; 2], q: &[f64]) {
-        let roll = unit(q[ROLL]);
-        self.orientations.attitude = nalgebra::Rotation2::from_matrix_unchecked(
-            nalgebra::Matrix2::new(roll.x, -roll.y, roll.y, roll.x),
-        );
+        self.orientations.attitude = rotation(q[ROLL]);
         let joints = self.joint_count;
         for (leg, mount) in mounts.iter().enumerate() {
             let mut angle = q[ROLL] + mount.axis_angle;

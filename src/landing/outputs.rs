@@ -154,20 +154,8 @@ impl LandingPlant {
     /// `legR.*`/`legL.*` of leg `leg` at state `y` (after
     /// [`LandingPlant::evaluate`] or `update_kinematics` at `y`).
     pub fn leg_outputs(&self, leg: usize, y: &[f64]) -> LegOutputs {
-        let layout = self.layout;
         let kinematics = self.kinematics();
-        let moment = |j: usize| {
-            let k = kinematics.coordinate(leg, j);
-            self.chain.stiffness[j] * y[k] + self.chain.damping[j] * y[layout.coordinates + k]
-        };
-        let joints = self.chain.joints();
-        let root_moment = self
-            .chain
-            .root_moment(moment(0), (joints > 1).then(|| moment(1)));
-        let largest = (0..joints)
-            .map(|j| moment(j).abs())
-            .fold(root_moment.abs(), f64::max);
-        let max_stress = largest / self.section.section_modulus;
+        let (root_moment, max_stress) = self.leg_stress(leg, y);
         let terms = &self.legs[leg];
         let tip = kinematics.attitude().inverse() * kinematics.foot(leg).centre.position;
         LegOutputs {
@@ -179,17 +167,34 @@ impl LandingPlant {
         }
     }
 
-    /// What the landing metrics read at `(t, y)`: the bodies moved there
-    /// (with `q̈ = 0`) and the feet's normal contacts, at a fraction of an
-    /// evaluation's cost (no friction, wrenches, `M` or solve; what every
-    /// communication point pays). `M`, `Q`, the last evaluation and the
+    /// The root moment \[N·m\] and the largest bending stress \[Pa\] of leg
+    /// `leg` at `y`: from the joints' moments alone.
+    fn leg_stress(&self, leg: usize, y: &[f64]) -> (f64, f64) {
+        let layout = self.layout;
+        let moment = |j: usize| {
+            let k = self.kinematics().coordinate(leg, j);
+            self.chain.stiffness[j] * y[k] + self.chain.damping[j] * y[layout.coordinates + k]
+        };
+        let joints = self.chain.joints();
+        let root_moment = self
+            .chain
+            .root_moment(moment(0), (joints > 1).then(|| moment(1)));
+        let largest = (0..joints)
+            .map(|j| moment(j).abs())
+            .fold(root_moment.abs(), f64::max);
+        (root_moment, largest / self.section.section_modulus)
+    }
+
+    /// What the landing metrics read at `(t, y)`: the feet's motion
+    /// ([`LandingPlant::feet_at`]) and normal contacts and the joints'
+    /// moments, at a fraction of an evaluation's cost (no other body, no
+    /// friction, wrenches, `M` or solve; what every communication point
+    /// pays). The bodies, `M`, `Q`, the last evaluation and the
     /// linearization are left as they were.
-    pub fn sample(&mut self, t: f64, y: &[f64]) -> Sample {
-        self.update_kinematics(y);
+    pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
         let deck = self.inputs.deck(t);
         let centre = Vector2::new(y[X], y[Y]);
-        let feet = [0, 1].map(|leg| {
-            let foot = self.kinematics().foot(leg).centre;
+        let feet = self.feet_at(y).map(|foot| {
             NormalContact::new(
                 &self.params.contact,
                 self.params.foot.radius,
@@ -203,7 +208,8 @@ impl LandingPlant {
             in_contact: feet.map(|f| f.in_contact()),
             deck_coordinates: feet.map(|f| deck.along(&f.point)),
             normal_forces: feet.map(|f| f.normal_force),
-            stress_ratios: [0, 1].map(|leg| self.leg_outputs(leg, y).stress_ratio),
+            stress_ratios: [0, 1]
+                .map(|leg| self.leg_stress(leg, y).1 / self.section.allowable_stress),
             roll_error: y[ROLL] - self.controller.desired(&self.inputs, t).roll,
             roll_relative_to_deck: y[ROLL] - deck.roll,
             deck_clearance: self.clearance_above(&deck, y),

@@ -31,7 +31,7 @@ use super::contact::{Deck, FootContact};
 use super::control::{gear_inertia, Controller, Levelling};
 use super::dynamics::{Dynamics, NotPositiveDefinite};
 use super::inputs::LandingInputs;
-use super::kinematics::{Kinematics, Mount, FUSELAGE_COORDINATES, ROLL, X, Y};
+use super::kinematics::{FootMotion, Kinematics, Mount, FUSELAGE_COORDINATES, ROLL, X, Y};
 use super::linearization::{Linearization, RATES};
 use super::metrics::LandingMetrics;
 use super::params::{Engage, LandingParams};
@@ -256,6 +256,14 @@ impl LandingPlant {
     /// accelerations are then the velocity-product terms `J̇ q̇`).
     pub fn update_kinematics(&mut self, y: &[f64]) {
         self.move_bodies(y, None);
+    }
+
+    /// The feet's positions (relative to `C`) and velocities at `y`
+    /// ([`Kinematics::feet`]), leaving the bodies where they are.
+    pub fn feet_at(&self, y: &[f64]) -> [FootMotion; 2] {
+        let layout = self.layout;
+        self.kinematics
+            .feet(&self.mounts, &self.chain, &y[layout.q()], &y[layout.qd()])
     }
 
     /// Gives the bodies at `y` the true accelerations, from the `q̈` of the
@@ -498,12 +506,11 @@ impl LandingPlant {
 
     /// The gap of the lower foot to the deck at `(t, y)` \[m\] (negative
     /// in contact), as [`FootContact`] measures it.
-    fn lowest_gap(&mut self, t: f64, y: &[f64]) -> f64 {
-        self.update_kinematics(y);
+    fn lowest_gap(&self, t: f64, y: &[f64]) -> f64 {
         let deck = self.inputs.deck(t);
         let centre = Vector2::new(y[X], y[Y]);
-        [0, 1]
-            .map(|leg| deck.height(&(centre + self.kinematics.foot(leg).centre.position)))
+        self.feet_at(y)
+            .map(|foot| deck.height(&(centre + foot.position)))
             .into_iter()
             .fold(f64::INFINITY, f64::min)
             - self.params.foot.radius

@@ -2,8 +2,8 @@
 (Baseline.fmu).
 
 Baseline and FlexGear run the same number of communication steps (default: 20 s at 1 ms),
-FlexGearLanding its default experiment (5 s at 1 ms: the landing and its settling), all in
-interleaved repeats, in two ways:
+FlexGearLanding its default experiment (5 s at 1 ms: the landing and its settling), and Baseline
+also over the landing's 5 s, all in interleaved repeats, in two ways:
 
 - `simulate_fmu`: fmpy's own co-simulation loop recording one output, as a user runs it;
 - `doStep loop`: a bare FMU2Slave loop, one fmi2DoStep and one fmi2GetReal a step, which is
@@ -11,7 +11,10 @@ interleaved repeats, in two ways:
 
 It prints the median wall and CPU times and the FlexGear/Baseline ratios (target of issue 3:
 simulate_fmu ratio <= 1.25), and FlexGearLanding's time per step against Baseline's per-step
-floor, the doStep loop (target: within 1.5 times). The output recorded is each FMU's first
+floor, the doStep loop (target: within 1.5 times). That floor is Baseline's doStep loop over the
+same 5 s: each run loads the shared object and instantiates (about 1 ms in fmpy for either FMU),
+which 20 s of steps would spread over four times as many steps as the landing's 5 s; the ratio
+to the 20-s floor is printed too. The output recorded is each FMU's first
 (FlexGearLanding's `fuselage.x`, read off the state); a last line gives FlexGearLanding's doStep
 loop reading `footR.normalForce` instead, an output that needs an evaluation of the model. It is a
 benchmark: it never fails on timing.
@@ -79,45 +82,56 @@ def main() -> int:
     args = parser.parse_args()
 
     fmus = {name: Fmu(locate_fmu(name)) for name in MODELS}
-    stops = {name: args.stop_time for name in fmus} | {"FlexGearLanding": args.landing_stop_time}
-    steps = {name: int(round(stop / args.step)) for name, stop in stops.items()}
+    #: Baseline over the landing's experiment: the floor of the landing target.
+    landing_floor = f"Baseline ({args.landing_stop_time:g} s)"
+    # label -> (model, stop time): each model over its experiment, and Baseline also over the
+    # landing's, the floor of the landing target (the same steps, load and instantiation included).
+    cases = {name: (name, args.stop_time) for name in fmus} | {
+        "FlexGearLanding": ("FlexGearLanding", args.landing_stop_time),
+        landing_floor: ("Baseline", args.landing_stop_time),
+    }
+    steps = {label: int(round(stop / args.step)) for label, (_, stop) in cases.items()}
     print(f"fmpy benchmark: communication steps of {args.step:g} s ({steps['Baseline']} for Baseline and "
-          f"FlexGear, {steps['FlexGearLanding']} for FlexGearLanding), {args.repeats} interleaved repeats")  # fmt: skip
-    # (mode, name) -> (wall, cpu) seconds per communication step; CPU time is the steadier figure on
+          f"FlexGear, {steps['FlexGearLanding']} for FlexGearLanding and {landing_floor}), "
+          f"{args.repeats} interleaved repeats")  # fmt: skip
+    # (mode, label) -> (wall, cpu) seconds per communication step; CPU time is the steadier figure on
     # a machine that runs other work.
     per_step: dict[tuple[str, str], tuple[float, float]] = {}
     for mode, make in (("simulate_fmu", simulate), ("doStep loop", do_step_loop)):
-        runs = {name: make(fmu, stops[name], args.step) for name, fmu in fmus.items()}
-        samples: dict[str, list[tuple[float, float]]] = {name: [] for name in fmus}
+        runs = {label: make(fmus[name], stop, args.step) for label, (name, stop) in cases.items()}
+        samples: dict[str, list[tuple[float, float]]] = {label: [] for label in cases}
         for _ in range(args.repeats):
-            for name, run in runs.items():
-                samples[name].append(timed(run))
+            for label, run in runs.items():
+                samples[label].append(timed(run))
         median = {
-            name: (statistics.median(w for w, _ in s), statistics.median(c for _, c in s)) for name, s in samples.items()
+            label: (statistics.median(w for w, _ in s), statistics.median(c for _, c in s))
+            for label, s in samples.items()
         }
-        for name, (wall, cpu) in median.items():
-            per_step[mode, name] = (wall / steps[name], cpu / steps[name])
-            print(f"  {mode:13s} {name:15s} wall {wall:7.3f} s  cpu {cpu:7.3f} s  ({1e6 * wall / steps[name]:6.2f} µs/step)")
+        for label, (wall, cpu) in median.items():
+            per_step[mode, label] = (wall / steps[label], cpu / steps[label])
+            print(f"  {mode:13s} {label:15s} wall {wall:7.3f} s  cpu {cpu:7.3f} s  "
+                  f"({1e6 * wall / steps[label]:6.2f} µs/step)")  # fmt: skip
         wall_ratio = median["FlexGear"][0] / median["Baseline"][0]
         cpu_ratio = median["FlexGear"][1] / median["Baseline"][1]
         verdict = "within" if wall_ratio <= TARGET_RATIO else "ABOVE"
         print(f"  {mode:13s} ratio FlexGear/Baseline: wall {wall_ratio:.3f}, cpu {cpu_ratio:.3f} "
               f"({verdict} the {TARGET_RATIO} target)")  # fmt: skip
-        (lw, lc), (bw, bc) = per_step[mode, "FlexGearLanding"], per_step[mode, "Baseline"]
-        print(f"  {mode:13s} per-step ratio FlexGearLanding/Baseline: wall {lw / bw:.3f}, cpu {lc / bc:.3f}")
-    floor_wall, floor_cpu = per_step["doStep loop", "Baseline"]
-    evaluated = do_step_loop(fmus["FlexGearLanding"], stops["FlexGearLanding"], args.step, EVALUATED_OUTPUT)
+    landing_steps = steps["FlexGearLanding"]
+    evaluated = do_step_loop(fmus["FlexGearLanding"], args.landing_stop_time, args.step, EVALUATED_OUTPUT)
     samples = [timed(evaluated) for _ in range(args.repeats)]
-    evaluated_wall, evaluated_cpu = (statistics.median(s) / steps["FlexGearLanding"] for s in zip(*samples))
-    for mode in ("simulate_fmu", "doStep loop"):
-        wall, cpu = per_step[mode, "FlexGearLanding"]
-        verdict = "within" if wall / floor_wall <= LANDING_TARGET_RATIO else "ABOVE"
-        print(f"  FlexGearLanding {mode} per step / Baseline's doStep-loop floor "
-              f"({1e6 * floor_wall:.2f} µs wall, {1e6 * floor_cpu:.2f} µs cpu a step): wall {wall / floor_wall:.2f}, "
-              f"cpu {cpu / floor_cpu:.2f} ({verdict} the {LANDING_TARGET_RATIO} target)")  # fmt: skip
-    print(f"  FlexGearLanding doStep loop reading {EVALUATED_OUTPUT} per step / the same floor: "
-          f"wall {evaluated_wall / floor_wall:.2f}, cpu {evaluated_cpu / floor_cpu:.2f} "
-          f"({1e6 * evaluated_wall:.2f} µs a step)")  # fmt: skip
+    evaluated_wall, evaluated_cpu = (statistics.median(s) / landing_steps for s in zip(*samples))
+    for floor_label, what in ((landing_floor, "the target's floor"), ("Baseline", f"the {args.stop_time:g}-s floor")):
+        floor_wall, floor_cpu = per_step["doStep loop", floor_label]
+        print(f"  Baseline's doStep loop over {steps[floor_label]} steps ({what}): "
+              f"{1e6 * floor_wall:.2f} µs wall, {1e6 * floor_cpu:.2f} µs cpu a step")  # fmt: skip
+        for mode in ("simulate_fmu", "doStep loop"):
+            wall, cpu = per_step[mode, "FlexGearLanding"]
+            verdict = "within" if wall / floor_wall <= LANDING_TARGET_RATIO else "ABOVE"
+            print(f"    FlexGearLanding {mode:12s} per step / that floor: wall {wall / floor_wall:.3f}, "
+                  f"cpu {cpu / floor_cpu:.3f} ({verdict} the {LANDING_TARGET_RATIO} target)")  # fmt: skip
+        print(f"    FlexGearLanding doStep loop reading {EVALUATED_OUTPUT} / that floor: "
+              f"wall {evaluated_wall / floor_wall:.3f}, cpu {evaluated_cpu / floor_cpu:.3f} "
+              f"({1e6 * evaluated_wall:.2f} µs a step)")  # fmt: skip
     return 0
 
 
