@@ -5,7 +5,7 @@
 mod landing_support;
 
 use flexgear::landing::kinematics::{FUSELAGE_COORDINATES, ROLL, X, Y};
-use flexgear::landing::params::InitialParams;
+use flexgear::landing::params::{InitialParams, LandingReference};
 use flexgear::landing::{LandingOutputs, LandingParams, LandingPlant};
 use flexgear::model::Signal;
 use flexgear::solver::stiff::StiffSystem;
@@ -443,6 +443,17 @@ fn jacobian_and_time_derivative_agree_with_central_differences() {
             let n = plant.layout.dimension();
             for sample in 0..SAMPLES / 4 {
                 let mut y = random_state(&plant, &mut rng);
+                // Every third pose, a reference input 0.01 rad and 0.1 rad/s
+                // off the pose: the loop's command unsaturated, so that its
+                // slope in θ̇ shows (elsewhere the random roll saturates it).
+                plant.controller.reference.source = if sample % 3 == 0 {
+                    let rate = y[plant.layout.coordinates + ROLL];
+                    plant.inputs.reference_roll = ramp(y[ROLL] + 0.01, rate, t);
+                    plant.inputs.reference_roll_rate = ramp(rate + 0.1, 0.0, t);
+                    LandingReference::Input
+                } else {
+                    params.reference.source
+                };
                 // Alternately 0.5 mm into the deck (contact, friction) and clear.
                 let depth = if sample % 2 == 0 { 5e-4 } else { -0.05 };
                 press(&mut plant, t, &mut y, depth);

@@ -219,3 +219,45 @@ impl FootContact {
         }
     }
 }
+
+/// How a foot's contact changes along one direction of its arguments: the
+/// slopes of [`FootContact`]'s force, bristle rate, dissipation and deck
+/// power.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ContactSlope {
+    pub force: Vector2<f64>,
+    pub bristle_rate: f64,
+    pub dissipation: f64,
+    pub deck_power: f64,
+}
+
+impl ContactSlope {
+    /// `(moved - base)/delta`.
+    pub fn between(base: &FootContact, moved: &FootContact, delta: f64) -> Self {
+        ContactSlope {
+            force: (moved.force - base.force) / delta,
+            bristle_rate: (moved.bristle_rate - base.bristle_rate) / delta,
+            dissipation: (moved.dissipation - base.dissipation) / delta,
+            deck_power: (moved.deck_power - base.deck_power) / delta,
+        }
+    }
+
+    /// The slope along `w` of two slopes along `x̂` and `ŷ`: `w_x a + w_y b`.
+    pub fn along(w: &Vector2<f64>, [a, b]: &[ContactSlope; 2]) -> Self {
+        ContactSlope {
+            force: w.x * a.force + w.y * b.force,
+            bristle_rate: w.x * a.bristle_rate + w.y * b.bristle_rate,
+            dissipation: w.x * a.dissipation + w.y * b.dissipation,
+            deck_power: w.x * a.deck_power + w.y * b.deck_power,
+        }
+    }
+}
+
+/// The slopes of a foot's contact along its centre's `x` and `y`, its
+/// velocity's `x` and `y`, and its bristle state.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ContactSlopes {
+    pub position: [ContactSlope; 2],
+    pub velocity: [ContactSlope; 2],
+    pub bristle: ContactSlope,
+}

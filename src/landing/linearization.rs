@@ -16,32 +16,50 @@
 //!
 //!   `r` is the generalized force with the d'Alembert forces of the
 //!   bodies moving with `q̈ = a₀` (`-m_b (J_b a₀ + J̇_b q̇)` and
-//!   `-I_b j_b a₀`): one O(N) pass over the chains (`Kinematics::update`
-//!   with `a₀`), with neither `M` nor its factorization. Each column `x`
-//!   of `∂r/∂x` is a forward difference of `r`; all columns are then
-//!   solved at once with the Cholesky factor of `M(q)` that the point's
-//!   own evaluation left (O(n²) each, row by row over the columns).
-//! - `ż` and `Ė` do not depend on `a`: their rows are forward differences
-//!   of the same passes.
-//! - A state of one leg (a joint angle, its rate, the foot's bristle)
-//!   moves only that leg's bodies: the other leg's rows of `r` and its
-//!   foot's `ż` do not change, and the rows both legs share (the
-//!   fuselage's `r_x`, `r_y`, `r_θ`, `Ė_diss`, `Ė_in`) are sums of one
-//!   share per leg (the wrench on the leg's bodies, its dampers' and
-//!   foot's powers). So one pass shifts the same state of both legs and
-//!   gives both columns, each from its own leg's rows and shares: `2N + 7`
-//!   passes instead of `4N + 8`.
+//!   `-I_b j_b a₀`), with neither `M` nor its factorization. All columns
+//!   of `∂r/∂x` are solved at once with the Cholesky factor of `M(q)` that
+//!   the point's own evaluation left (O(n²) each, row by row over the
+//!   columns).
+//! - `ż` and `Ė` do not depend on `a`: their rows come with the same
+//!   columns.
 //!
-//! A plain forward-difference Jacobian evaluates the whole right-hand side
-//! (kinematics, `M`, its factorization, `Q`) once per column: O(n⁴) a
-//! Jacobian for `n = 3 + 2N` coordinates, against O(n³) here, and
-//! `2n + 2` evaluations against `2n + 2` residual passes that skip the
-//! O(n²) assembly and O(n³) factorization. The increments are in
-//! `LandingPlant::increment`.
+//! The columns of `∂r/∂x` come in two kinds:
+//!
+//! - **Assembled** (`x`, `y`, every rate, both bristle states:
+//!   [`LandingPlant::write_assembled_columns`]). What such a state moves
+//!   is known in closed form: `x` and `y` move only the feet against the
+//!   deck; a bristle state only its foot's friction; a rate the feet's
+//!   velocities, the velocity products `J̇_b q̇` (whose slope is
+//!   `2 Ĩ (v_b - v_pivot)` on each body the rate turns), its joint's
+//!   damper and, for `θ̇`, the loop. Each column's body loads are
+//!   projected as `Q` is, O(N); only the contacts (five evaluations a
+//!   foot) and the loop are differenced, alone.
+//! - **Differenced** (`θ` and the joint angles, which turn the bodies and
+//!   with them `M`, the d'Alembert forces and every load): a forward
+//!   difference of `r`, one O(N) pass over the chains
+//!   (`Kinematics::update` with `a₀`) each. A joint angle of one leg moves
+//!   only that leg's bodies: the other leg's rows of `r` and its foot's
+//!   `ż` do not change, and the rows both legs share (the fuselage's
+//!   `r_x`, `r_y`, `r_θ`, `Ė_diss`, `Ė_in`) are sums of one share per leg
+//!   (the wrench on the leg's bodies, its dampers' and foot's powers). So
+//!   one pass shifts the same joint of both legs and gives both columns,
+//!   each from its own leg's rows and shares.
+//!
+//! So a Jacobian takes `N + 2` residual passes (the point's, `θ`'s, one per
+//! joint pair: 5 for PRB 3R), where differencing every column took
+//! `2N + 7` (13) and the assembled columns cost about a fifth of a pass
+//! each: on the default landing's 1-ms loop, 4.5 % fewer instructions in
+//! all. A plain forward-difference Jacobian evaluates the whole right-hand
+//! side (kinematics, `M`, its factorization, `Q`) once per column: O(n⁴) a
+//! Jacobian for `n = 3 + 2N` coordinates, against O(n³) here. The
+//! increments are in `LandingPlant::increment`.
 
+use super::contact::{ContactSlope, ContactSlopes, Deck};
 use super::dynamics::Dynamics;
-use super::kinematics::FUSELAGE_COORDINATES;
-use super::plant::{LandingError, LandingPlant, Layout};
+use super::kinematics::{Point, FUSELAGE_COORDINATES, ROLL, X, Y};
+use super::plant::{Evaluation, LandingError, LandingPlant, Layout};
+use crate::model::leg::rotate_quarter;
+use nalgebra::Vector2;
 
 /// `√ε = 2⁻²⁶`: the relative increment of the forward differences.
 const ROOT_EPSILON: f64 = 1.0 / (1u64 << 26) as f64;
@@ -244,9 +262,9 @@ impl LandingPlant {
         }
         let mut point = std::mem::take(&mut self.linearization);
         point.argument.copy_from_slice(y);
-        // The fuselage's coordinates and rates move everything: one pass a
-        // column.
-        for j in (0..FUSELAGE_COORDINATES).chain(n..n + FUSELAGE_COORDINATES) {
+        self.write_assembled_columns(t, y, jacobian);
+        // The roll moves everything: one pass.
+        for j in [ROLL] {
             let yj = y[j];
             point.argument[j] = yj + self.increment(j, yj);
             let delta = point.argument[j] - yj;
@@ -260,16 +278,12 @@ impl LandingPlant {
             }
             point.argument[j] = yj;
         }
-        // A leg's coordinates, rates and bristle state move only that leg
-        // (and the shared rows through its shares): the same state of both
-        // legs in one pass. The energy integrals (the last two states) are
-        // quadratures.
+        // A leg's joint angles move only that leg (and the shared rows
+        // through its shares): the same joint of both legs in one pass.
         let joints = (n - FUSELAGE_COORDINATES) / 2;
         let pairs = (0..joints)
             .map(|j| FUSELAGE_COORDINATES + j)
-            .chain((0..joints).map(|j| n + FUSELAGE_COORDINATES + j))
-            .map(|right| [right, right + joints])
-            .chain(std::iter::once([layout.bristle(0), layout.bristle(1)]));
+            .map(|right| [right, right + joints]);
         for columns in pairs {
             let deltas = columns.map(|j| {
                 point.argument[j] = y[j] + self.increment(j, y[j]);
@@ -319,5 +333,236 @@ impl LandingPlant {
         dfdt[n..2 * n].copy_from_slice(&self.linearization.column);
         dfdt[2 * n..].copy_from_slice(&slopes);
         Ok(())
+    }
+}
+
+/// What a rate `q̇_c` moves: everything along a direction (`x`, `y`), or
+/// the bodies `bodies` about `pivot` (`θ`: all, about `C`; a joint: those
+/// beyond it on leg `leg`).
+enum RateMotion {
+    Translation(Vector2<f64>),
+    Rotation {
+        pivot: Point,
+        bodies: std::ops::Range<usize>,
+        leg: Option<usize>,
+    },
+}
+
+impl RateMotion {
+    /// The velocity per unit rate of foot `leg`, at `foot` (relative to `C`).
+    fn foot_velocity(&self, leg: usize, foot: Vector2<f64>) -> Vector2<f64> {
+        match self {
+            RateMotion::Translation(direction) => *direction,
+            RateMotion::Rotation {
+                leg: Some(turned), ..
+            } if *turned != leg => Vector2::zeros(),
+            RateMotion::Rotation { pivot, .. } => rotate_quarter(foot - pivot.position),
+        }
+    }
+}
+
+/// What an assembled column `x` applies to the bodies: `∂F_b/∂x` and
+/// `∂τ_b/∂x` in `Dynamics::forces` and `torques`, and the slopes of the
+/// rates.
+struct ColumnRates {
+    bristle_rates: [f64; 2],
+    dissipation: f64,
+    input_power: f64,
+}
+
+impl LandingPlant {
+    /// The slopes of foot `leg`'s contact at `y` on `deck` (bodies at `y`):
+    /// forward differences of [`FootContact`](super::contact::FootContact)
+    /// alone along its centre, its velocity (increments `√ε max(|·|, 1)`,
+    /// as the coordinates') and its bristle state ([`Self::increment`]).
+    fn contact_slopes(&self, deck: &Deck, y: &[f64], leg: usize) -> ContactSlopes {
+        let foot = self.kinematics.foot(leg).centre;
+        let centre = Vector2::new(y[X], y[Y]) + foot.position;
+        let velocity = foot.velocity;
+        let z_index = self.layout.bristle(leg);
+        let z = y[z_index];
+        let base = self.foot_contact(deck, &centre, &velocity, z);
+        let along = |vector: Vector2<f64>, axis: usize, contact: &dyn Fn(Vector2<f64>) -> _| {
+            let mut moved = vector;
+            moved[axis] += ROOT_EPSILON * vector[axis].abs().max(1.0);
+            ContactSlope::between(&base, &contact(moved), moved[axis] - vector[axis])
+        };
+        let at_centre = |c: Vector2<f64>| self.foot_contact(deck, &c, &velocity, z);
+        let at_velocity = |v: Vector2<f64>| self.foot_contact(deck, &centre, &v, z);
+        let shifted = z + self.increment(z_index, z);
+        ContactSlopes {
+            position: [0, 1].map(|axis| along(centre, axis, &at_centre)),
+            velocity: [0, 1].map(|axis| along(velocity, axis, &at_velocity)),
+            bristle: ContactSlope::between(
+                &base,
+                &self.foot_contact(deck, &centre, &velocity, shifted),
+                shifted - z,
+            ),
+        }
+    }
+
+    /// The columns of `x`, `y`, every rate and both bristle states, from
+    /// what each moves: assembled, not differenced.
+    ///
+    /// - **`x`, `y`** move the feet against the deck and nothing else
+    ///   (gravity, thrust, `M` and the loop do not see them): `∂F_i/∂x` of
+    ///   each foot's contact.
+    /// - **A bristle state** changes its foot's friction only.
+    /// - **A rate `q̇_c`** moves the feet's velocities by `J_foot,c` (the
+    ///   contacts' slopes), the d'Alembert forces through the
+    ///   velocity products, the joint's damper, and, for `θ̇`, the loop's
+    ///   command. Each body `b` moved by rotation `c` about its pivot `P_c`
+    ///   (`C` for `θ`) carries `J̇_b q̇ = -Σ_k Ω_k² d_k` over the links `k`
+    ///   from the pivot, whose rates `Ω_k` all contain `q̇_c` once, so
+    ///
+    ///   ```text
+    ///   ∂(J̇_b q̇)/∂q̇_c = -2 Σ_k Ω_k d_k = 2 Ĩ (v_b - v_{P_c})
+    ///   ```
+    ///
+    ///   (`v_b - v_{P_c} = Σ_k Ω_k Ĩ d_k`, `Ĩ² = -1`): the d'Alembert force
+    ///   `-m_b J̇_b q̇` changes by `-2 m_b Ĩ (v_b - v_{P_c})`, from the
+    ///   velocities the kinematics already hold. `x` and `y` rates turn
+    ///   nothing.
+    ///
+    /// Each column's body loads are projected by the same
+    /// [`Dynamics::assemble_generalized_forces`] as `Q`: O(N) a column,
+    /// against a residual pass each (the contact's exponential, the
+    /// loop, the chains' walk). The contacts and the loop are differenced
+    /// alone, 5 contact evaluations a foot.
+    fn write_assembled_columns(&mut self, t: f64, y: &[f64], jacobian: &mut [f64]) {
+        let layout = self.layout;
+        let n = layout.coordinates;
+        let joints = self.chain.joints();
+        self.update_kinematics(y);
+        let e = self.loads(t, y);
+        let slopes = [0, 1].map(|leg| self.contact_slopes(&e.deck, y, leg));
+        let tip_slope = self.tip_moment_slope(t, y, &e);
+        let belt_rates: f64 = (0..2)
+            .flat_map(|leg| (0..joints).map(move |j| (leg, j)))
+            .map(|(leg, j)| y[n + self.kinematics.coordinate(leg, j)])
+            .sum();
+        for column in [X, Y] {
+            let feet = [0, 1].map(|leg| slopes[leg].position[column]);
+            let rates = self.load_feet(&feet);
+            self.write_assembled_column(jacobian, column, rates);
+        }
+        for leg in 0..2 {
+            let mut feet = [ContactSlope::default(); 2];
+            feet[leg] = slopes[leg].bristle;
+            let rates = self.load_feet(&feet);
+            self.write_assembled_column(jacobian, layout.bristle(leg), rates);
+        }
+        for c in 0..n {
+            let motion = self.rate_motion(c, y);
+            let feet = [0, 1].map(|leg| {
+                let foot_rate =
+                    motion.foot_velocity(leg, self.kinematics.foot(leg).centre.position);
+                ContactSlope::along(&foot_rate, &slopes[leg].velocity)
+            });
+            let mut rates = self.load_feet(&feet);
+            if let RateMotion::Rotation { pivot, bodies, .. } = motion {
+                for b in bodies {
+                    let body = &self.kinematics.bodies[b];
+                    self.dynamics.forces[b] -=
+                        2.0 * body.mass * rotate_quarter(body.centre.velocity - pivot.velocity);
+                }
+            }
+            match c {
+                X => rates.input_power += e.thrust_force.x + e.lateral_force,
+                Y => rates.input_power += e.thrust_force.y,
+                ROLL => {
+                    self.dynamics.torques[0] -= 2.0 * tip_slope;
+                    for leg in 0..2 {
+                        self.dynamics.torques[self.kinematics.body(leg, joints - 1)] += tip_slope;
+                    }
+                    rates.input_power += e.vehicle_torque + tip_slope * belt_rates;
+                }
+                _ => {
+                    rates.dissipation += 2.0 * self.chain.damping[self.joint_of(c)] * y[n + c];
+                    rates.input_power += e.tip_moment;
+                }
+            }
+            self.write_assembled_column(jacobian, n + c, rates);
+            if c >= FUSELAGE_COORDINATES {
+                jacobian[(n + c) * layout.dimension() + n + c] -=
+                    self.chain.damping[self.joint_of(c)];
+            }
+        }
+    }
+
+    /// What `q̇_c` moves at `y` (bodies at `y`).
+    fn rate_motion(&self, c: usize, y: &[f64]) -> RateMotion {
+        let n = self.layout.coordinates;
+        match c {
+            X => RateMotion::Translation(Vector2::x()),
+            Y => RateMotion::Translation(Vector2::y()),
+            ROLL => RateMotion::Rotation {
+                pivot: Point {
+                    velocity: Vector2::new(y[n + X], y[n + Y]),
+                    ..Point::default()
+                },
+                bodies: 0..self.kinematics.bodies.len(),
+                leg: None,
+            },
+            _ => {
+                let joints = self.chain.joints();
+                let (leg, j) = ((c - FUSELAGE_COORDINATES) / joints, self.joint_of(c));
+                RateMotion::Rotation {
+                    pivot: self.kinematics.joints[leg][j],
+                    bodies: self.kinematics.beyond(leg, j),
+                    leg: Some(leg),
+                }
+            }
+        }
+    }
+
+    /// The joint (`0..N`) of coordinate `c` of either leg.
+    fn joint_of(&self, c: usize) -> usize {
+        (c - FUSELAGE_COORDINATES) % self.chain.joints()
+    }
+
+    /// `∂M_i/∂θ̇` of the tip moments `M_i = -u/2`: the loop differenced
+    /// alone, increment `√ε max(|θ̇|, 1)` (zero while it is not engaged).
+    fn tip_moment_slope(&self, t: f64, y: &[f64], e: &Evaluation) -> f64 {
+        let n = self.layout.coordinates;
+        let rate = y[n + ROLL];
+        let shifted = rate + ROOT_EPSILON * rate.abs().max(1.0);
+        let command = self
+            .controller
+            .command(&self.inputs, self.engaged_at, t, y[ROLL], shifted);
+        -(command.torque - e.levelling.torque) / (shifted - rate) / 2.0
+    }
+
+    /// Clears the body loads and applies the feet's slopes `feet` to the
+    /// feet: the loads and the rates' slopes of a column, before the
+    /// column's own terms.
+    fn load_feet(&mut self, feet: &[ContactSlope; 2]) -> ColumnRates {
+        self.dynamics.forces.fill(Vector2::zeros());
+        self.dynamics.torques.fill(0.0);
+        let joints = self.chain.joints();
+        for (leg, slope) in feet.iter().enumerate() {
+            self.dynamics.forces[self.kinematics.body(leg, joints)] = slope.force;
+        }
+        ColumnRates {
+            bristle_rates: feet.map(|f| f.bristle_rate),
+            dissipation: feet[0].dissipation + feet[1].dissipation,
+            input_power: feet[0].deck_power + feet[1].deck_power,
+        }
+    }
+
+    /// Projects the body loads onto the coordinates (the rows of `∂r/∂x`)
+    /// and writes them, with the rates' slopes, as column `j`.
+    fn write_assembled_column(&mut self, jacobian: &mut [f64], j: usize, rates: ColumnRates) {
+        let layout = self.layout;
+        let (n, d) = (layout.coordinates, layout.dimension());
+        self.dynamics.assemble_generalized_forces(&self.kinematics);
+        for (i, value) in self.dynamics.generalized.iter().enumerate() {
+            jacobian[(n + i) * d + j] = *value;
+        }
+        for leg in 0..2 {
+            jacobian[layout.bristle(leg) * d + j] = rates.bristle_rates[leg];
+        }
+        jacobian[layout.dissipated() * d + j] = rates.dissipation;
+        jacobian[layout.input() * d + j] = rates.input_power;
     }
 }

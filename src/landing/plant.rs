@@ -162,7 +162,7 @@ pub struct LandingPlant {
     /// passed them; `LandingSimulation::advance_interpolating`).
     pub(super) discrete_until: f64,
     mounts: [Mount; 2],
-    kinematics: Kinematics,
+    pub(super) kinematics: Kinematics,
     pub(super) dynamics: Dynamics,
     evaluation: Evaluation,
     pub(super) linearization: Linearization,
@@ -336,9 +336,30 @@ impl LandingPlant {
         ]
     }
 
+    /// The contact of a foot centred at `centre` (absolute), moving at
+    /// `velocity`, with bristle state `z`, on `deck`.
+    pub(super) fn foot_contact(
+        &self,
+        deck: &Deck,
+        centre: &Vector2<f64>,
+        velocity: &Vector2<f64>,
+        z: f64,
+    ) -> FootContact {
+        let p = &self.params;
+        FootContact::new(
+            &p.contact,
+            &p.friction,
+            p.foot.radius,
+            deck,
+            centre,
+            velocity,
+            z,
+        )
+    }
+
     /// The deck, contacts, command, thrust and powers at `(t, y)` for the
     /// bodies where the last [`LandingPlant::move_bodies`] left them.
-    fn loads(&self, t: f64, y: &[f64]) -> Evaluation {
+    pub(super) fn loads(&self, t: f64, y: &[f64]) -> Evaluation {
         let layout = self.layout;
         let (q, qd) = (&y[layout.q()], &y[layout.qd()]);
         let p = &self.params;
@@ -346,10 +367,7 @@ impl LandingPlant {
         let deck = self.inputs.deck(t);
         let feet = [0, 1].map(|leg| {
             let foot = self.kinematics.foot(leg).centre;
-            FootContact::new(
-                &p.contact,
-                &p.friction,
-                p.foot.radius,
+            self.foot_contact(
                 &deck,
                 &(centre + foot.position),
                 &foot.velocity,
