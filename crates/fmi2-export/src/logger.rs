@@ -80,6 +80,9 @@ pub struct Logger {
     categories: &'static [LogCategory],
     /// `enabled[i]` switches `categories[i]`.
     enabled: Vec<bool>,
+    /// Whether any category is on: with debug logging off (the usual case)
+    /// a call's `logCalls` line is refused without a look at the names.
+    any_enabled: bool,
 }
 
 impl Logger {
@@ -98,6 +101,7 @@ impl Logger {
             instance_name,
             categories,
             enabled: vec![logging_on; categories.len()],
+            any_enabled: logging_on && !categories.is_empty(),
         }
     }
 
@@ -131,16 +135,18 @@ impl Logger {
                 self.enabled[index] = on;
             }
         }
+        self.any_enabled = self.enabled.contains(&true);
         Ok(())
     }
 
     fn is_enabled(&self, status: fmi2Status, category: &str) -> bool {
         status >= fmi2Status::Warning
-            || self
-                .categories
-                .iter()
-                .zip(&self.enabled)
-                .any(|(c, &on)| on && (c.name == category || c.name == LOG_ALL))
+            || self.any_enabled
+                && self
+                    .categories
+                    .iter()
+                    .zip(&self.enabled)
+                    .any(|(c, &on)| on && (c.name == category || c.name == LOG_ALL))
     }
 
     /// Sends `message` in `category` if the gate lets it through.

@@ -13,6 +13,8 @@
 //! `P A = L U`, `L` unit lower triangular stored below the diagonal, `U` on
 //! and above it, the interchange of step `k` in `pivots[k]`.
 
+use crate::dense::dot;
+
 /// `P A = L U` of an `n × n` matrix, row-major, in a buffer with room for
 /// up to `capacity × capacity`.
 #[derive(Clone, Debug)]
@@ -111,13 +113,11 @@ impl Lu {
         }
         for i in 0..n {
             let row = &a[i * n..i * n + i];
-            let sum: f64 = row.iter().zip(&b[..i]).map(|(l, x)| l * x).sum();
-            b[i] -= sum;
+            b[i] -= dot(row, &b[..i]);
         }
         for i in (0..n).rev() {
             let row = &a[i * n + i + 1..i * n + n];
-            let sum: f64 = row.iter().zip(&b[i + 1..]).map(|(u, x)| u * x).sum();
-            b[i] = (b[i] - sum) / a[i * n + i];
+            b[i] = (b[i] - dot(row, &b[i + 1..])) / a[i * n + i];
         }
     }
 }
