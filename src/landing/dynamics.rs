@@ -78,7 +78,8 @@ pub struct Dynamics {
     pub forces: Vec<Vector2<f64>>,
     /// Applied couple on each body \[N·m\] (set by the caller).
     pub torques: Vec<f64>,
-    /// `M` row-major `n × n` (its lower triangle is overwritten by the solve).
+    /// `M` row-major `n × n`, its lower triangle (overwritten by the
+    /// solve's factor).
     pub mass_matrix: Vec<f64>,
     /// `Q`; after [`Dynamics::solve`], `q̈`.
     pub generalized: Vec<f64>,
@@ -113,7 +114,10 @@ impl Dynamics {
         self.n
     }
 
-    /// Fills [`Dynamics::mass_matrix`] (both triangles) at `kinematics`' pose.
+    /// Fills the lower triangle (with the diagonal) of
+    /// [`Dynamics::mass_matrix`] at `kinematics`' pose, all the Cholesky
+    /// factorization reads; the upper triangle is left zero
+    /// ([`Dynamics::mirror_mass_matrix`] completes `M`).
     pub fn assemble_mass_matrix(&mut self, kinematics: &Kinematics) {
         let n = self.n;
         let mut total = MassMoments::default();
@@ -135,8 +139,8 @@ impl Dynamics {
         m.fill(0.0);
         m[X * n + X] = total.mass;
         m[Y * n + Y] = total.mass;
-        m[X * n + ROLL] = -total.first.y;
-        m[Y * n + ROLL] = total.first.x;
+        m[ROLL * n + X] = -total.first.y;
+        m[ROLL * n + Y] = total.first.x;
         m[ROLL * n + ROLL] = total.second;
         for leg in 0..2 {
             let pivots = &kinematics.joints[leg];
@@ -144,20 +148,29 @@ impl Dynamics {
                 let c = kinematics.coordinate(leg, j);
                 let pivot = pivots[j].position;
                 let lever = set.first - set.mass * pivot;
-                m[X * n + c] = -lever.y;
-                m[Y * n + c] = lever.x;
-                m[ROLL * n + c] = set.second - set.first.dot(&pivot);
+                m[c * n + X] = -lever.y;
+                m[c * n + Y] = lever.x;
+                m[c * n + ROLL] = set.second - set.first.dot(&pivot);
                 for (k, deeper) in self.moments[leg].iter().enumerate().skip(j) {
                     let d = kinematics.coordinate(leg, k);
                     let other = pivots[k].position;
-                    m[c * n + d] = deeper.second - deeper.first.dot(&(pivot + other))
+                    m[d * n + c] = deeper.second - deeper.first.dot(&(pivot + other))
                         + deeper.mass * pivot.dot(&other);
                 }
             }
         }
+    }
+
+    /// Copies the lower triangle of [`Dynamics::mass_matrix`] into its
+    /// upper one: the whole symmetric `M` after
+    /// [`Dynamics::assemble_mass_matrix`], which writes only what the
+    /// factorization reads.
+    pub fn mirror_mass_matrix(&mut self) {
+        let n = self.n;
+        let m = &mut self.mass_matrix;
         for row in 0..n {
             for col in 0..row {
-                m[row * n + col] = m[col * n + row];
+                m[col * n + row] = m[row * n + col];
             }
         }
     }

@@ -292,6 +292,7 @@ impl LandingPlant {
         self.linearization.forget();
         self.update_kinematics(y);
         self.dynamics.assemble_mass_matrix(&self.kinematics);
+        self.dynamics.mirror_mass_matrix();
         &self.dynamics.mass_matrix
     }
 
