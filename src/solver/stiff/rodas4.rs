@@ -5,7 +5,7 @@
 use super::iteration::IterationMatrix;
 use super::tableau::{A, ALPHA, C, DENSE, GAMMA, GAMMA_SUM, M, STAGES};
 use super::{AcceptedStep, StiffSystem};
-use crate::dense::axpy;
+use crate::dense::{all_finite, axpy};
 use crate::solver::control::{FAILED_SHRINK, MIN_SHRINK, SAFETY};
 use crate::solver::{SolverError, Tolerances};
 use serde::{Deserialize, Serialize};
@@ -531,14 +531,14 @@ impl Rodas4 {
         t: f64,
         y: &[f64],
     ) -> Result<(), SolverError<S::Error>> {
-        if !y.iter().all(|v| v.is_finite()) {
+        if !all_finite(y) {
             return Err(SolverError::NonFinite { t });
         }
         let n = self.n;
         let work = &mut self.work;
         let stats = &mut self.memory.stats;
         rhs(system, stats, t, y, &mut work.f0)?;
-        if !work.f0.iter().all(|v| v.is_finite()) {
+        if !all_finite(&work.f0) {
             return Err(SolverError::NonFinite { t });
         }
         stats.jacobian_evaluations += 1;
@@ -572,7 +572,7 @@ impl Rodas4 {
                 work.argument[j] = yj;
             }
         }
-        if !work.jacobian.iter().all(|v| v.is_finite()) {
+        if !all_finite(&work.jacobian) {
             return Err(SolverError::NonFinite { t });
         }
         let provided = system
@@ -587,7 +587,7 @@ impl Rodas4 {
                 work.ft[i] = (work.rhs[i] - work.f0[i]) / delta;
             }
         }
-        if !work.ft.iter().all(|v| v.is_finite()) {
+        if !all_finite(&work.ft) {
             return Err(SolverError::NonFinite { t });
         }
         work.point_valid = true;
@@ -648,7 +648,7 @@ impl Rodas4 {
         }
         let estimate = &work.stages[(STAGES - 1) * n..];
         let error = weighted_rms(estimate.iter().copied(), y, &work.candidate, &work.scales);
-        let finite = work.candidate.iter().all(|v| v.is_finite());
+        let finite = all_finite(&work.candidate);
         Ok(Attempt::Estimated(if finite { error } else { f64::NAN }))
     }
 
