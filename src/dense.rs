@@ -33,18 +33,18 @@ pub(crate) fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
     }
 }
 
-/// Whether every entry of `x` is finite. `v - v` is 0 for a finite `v`
+/// Whether every entry of `x` is finite. `0 v` is ±0 for a finite `v`
 /// and NaN for an infinite or NaN one; summed in four lanes without an
 /// early exit, the check vectorizes (the vectors checked are finite unless
 /// a step failed): 1.3 % fewer instructions on the default landing's 1-ms
 /// loop than `x.iter().all(|v| v.is_finite())`.
 pub(crate) fn all_finite(x: &[f64]) -> bool {
     let chunks = x.chunks_exact(4);
-    let tail = chunks.remainder().iter().fold(0.0, |sum, v| sum + (v - v));
+    let tail = chunks.remainder().iter().fold(0.0, |sum, v| sum + v * 0.0);
     let mut lanes = [0.0; 4];
     for chunk in chunks {
         for (lane, v) in lanes.iter_mut().zip(chunk) {
-            *lane += v - v;
+            *lane += v * 0.0;
         }
     }
     lanes.iter().sum::<f64>() + tail == 0.0
