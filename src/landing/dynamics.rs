@@ -178,32 +178,36 @@ impl Dynamics {
     /// Fills [`Dynamics::generalized`] with `Q` from the body wrenches
     /// [`Dynamics::forces`] and [`Dynamics::torques`].
     pub fn assemble_generalized_forces(&mut self, kinematics: &Kinematics) {
+        let (forces, torques, bodies) = (&self.forces, &self.torques, &kinematics.bodies);
         let wrench_of = |b: usize| Wrench {
-            force: self.forces[b],
-            moment: self.torques[b] + cross(&kinematics.bodies[b].centre.position, &self.forces[b]),
+            force: forces[b],
+            moment: torques[b] + cross(&bodies[b].centre.position, &forces[b]),
         };
         let mut total = (0..RIGID_BODIES)
             .map(wrench_of)
             .fold(Wrench::default(), sum);
-        let mut legs = [Wrench::default(); 2];
-        for (leg, leg_total) in legs.iter_mut().enumerate() {
-            let mut set = wrench_of(kinematics.body(leg, kinematics.joint_count()));
-            for joint in (0..kinematics.joint_count()).rev() {
-                set = sum(set, wrench_of(kinematics.body(leg, joint)));
-                self.wrenches[leg][joint] = set;
+        // Each leg's bodies (segments 1..N, then the foot) are contiguous:
+        // the sets `B_ij` are their suffix sums, from the foot in.
+        let joints = kinematics.joint_count();
+        for (leg, wrenches) in self.wrenches.iter_mut().enumerate() {
+            let first = kinematics.body(leg, 0);
+            let wrenches = &mut wrenches[..joints];
+            let mut set = wrench_of(first + joints);
+            for (joint, wrench) in wrenches.iter_mut().enumerate().rev() {
+                set = sum(set, wrench_of(first + joint));
+                *wrench = set;
             }
-            *leg_total = set;
+            self.leg_wrenches[leg] = set;
+            total = sum(total, set);
         }
-        self.leg_wrenches = legs;
-        total = legs.into_iter().fold(total, sum);
         let q = &mut self.generalized;
         q[X] = total.force.x;
         q[Y] = total.force.y;
         q[ROLL] = total.moment;
-        for leg in 0..2 {
-            for (j, set) in self.wrenches[leg].iter().enumerate() {
-                let pivot = kinematics.joints[leg][j].position;
-                q[kinematics.coordinate(leg, j)] = set.moment - cross(&pivot, &set.force);
+        for (leg, wrenches) in self.wrenches.iter().enumerate() {
+            let rows = &mut q[kinematics.coordinate(leg, 0)..][..joints];
+            for ((row, set), pivot) in rows.iter_mut().zip(wrenches).zip(&kinematics.joints[leg]) {
+                *row = set.moment - cross(&pivot.position, &set.force);
             }
         }
     }
