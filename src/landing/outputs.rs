@@ -170,19 +170,27 @@ impl LandingPlant {
     /// The root moment \[N·m\] and the largest bending stress \[Pa\] of leg
     /// `leg` at `y`: from the joints' moments alone.
     fn leg_stress(&self, leg: usize, y: &[f64]) -> (f64, f64) {
-        let layout = self.layout;
-        let moment = |j: usize| {
-            let k = self.kinematics().coordinate(leg, j);
-            self.chain.stiffness[j] * y[k] + self.chain.damping[j] * y[layout.coordinates + k]
-        };
         let joints = self.chain.joints();
+        let first = self.kinematics().coordinate(leg, 0);
+        let angles = &y[first..first + joints];
+        let rates = &y[self.layout.coordinates + first..][..joints];
+        let moments = (self.chain.stiffness.iter().zip(&self.chain.damping))
+            .zip(angles.iter().zip(rates))
+            .map(|((k, c), (angle, rate))| k * angle + c * rate);
+        let (mut leading, mut largest) = ([0.0, 0.0], 0.0f64);
+        for (j, moment) in moments.enumerate() {
+            if let Some(slot) = leading.get_mut(j) {
+                *slot = moment;
+            }
+            largest = largest.max(moment.abs());
+        }
         let root_moment = self
             .chain
-            .root_moment(moment(0), (joints > 1).then(|| moment(1)));
-        let largest = (0..joints)
-            .map(|j| moment(j).abs())
-            .fold(root_moment.abs(), f64::max);
-        (root_moment, largest / self.section.section_modulus)
+            .root_moment(leading[0], (joints > 1).then_some(leading[1]));
+        (
+            root_moment,
+            largest.max(root_moment.abs()) / self.section.section_modulus,
+        )
     }
 
     /// What the landing metrics read at `(t, y)`: the feet's motion
