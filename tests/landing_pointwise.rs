@@ -461,6 +461,11 @@ fn jacobian_and_time_derivative_agree_with_central_differences() {
                 plant.rhs(t, &y, &mut f).unwrap();
                 let mut analytic = vec![0.0; n * n];
                 assert!(plant.jacobian(t, &y, &mut analytic).unwrap());
+                // Again at the same point (its residual known, the bodies
+                // moved by the differences): the same, bit for bit.
+                let mut again = vec![0.0; n * n];
+                assert!(plant.jacobian(t, &y, &mut again).unwrap());
+                assert_eq!(analytic, again, "a second Jacobian at the same point");
                 let analytic = DMatrix::from_row_slice(n, n, &analytic);
                 let numeric = landing_support::jacobian(&mut plant, t, &y);
                 assert_rows_agree(&analytic, &numeric, "∂f/∂y");

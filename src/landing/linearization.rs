@@ -213,12 +213,15 @@ impl Linearization {
 
 impl LandingPlant {
     /// Makes `(t, y)` the point of linearization: the full evaluation
-    /// there (unless it was the last one) and `r` at it.
-    fn linearize_at(&mut self, t: f64, y: &[f64]) -> Result<(), LandingError> {
+    /// there (unless it was the last one) and `r` at it. Whether `r` was
+    /// computed now: then the bodies are at `y` and the last evaluation's
+    /// loads are those of `(t, y)`.
+    fn linearize_at(&mut self, t: f64, y: &[f64]) -> Result<bool, LandingError> {
         if !self.linearization.is_at(t, y) {
             self.evaluate(t, y)?;
         }
-        if !self.linearization.residual_known {
+        let computed = !self.linearization.residual_known;
+        if computed {
             let mut point = std::mem::take(&mut self.linearization);
             self.residual(t, y, &point.acceleration);
             point.residual.copy_from_slice(&self.dynamics.generalized);
@@ -226,7 +229,7 @@ impl LandingPlant {
             point.residual_known = true;
             self.linearization = point;
         }
-        Ok(())
+        Ok(computed)
     }
 
     /// The forward-difference increment of state `j` at the value `yj`.
@@ -252,7 +255,7 @@ impl LandingPlant {
         y: &[f64],
         jacobian: &mut [f64],
     ) -> Result<(), LandingError> {
-        self.linearize_at(t, y)?;
+        let at_point = self.linearize_at(t, y)?;
         let layout = self.layout;
         let (n, d) = (layout.coordinates, layout.dimension());
         let first = self.first_free();
@@ -262,7 +265,7 @@ impl LandingPlant {
         }
         let mut point = std::mem::take(&mut self.linearization);
         point.argument.copy_from_slice(y);
-        self.write_assembled_columns(t, y, jacobian);
+        self.write_assembled_columns(t, y, at_point, jacobian);
         // The roll moves everything: one pass.
         for j in [ROLL] {
             let yj = y[j];
@@ -429,12 +432,19 @@ impl LandingPlant {
     /// against a residual pass each (the contact's exponential, the
     /// loop, the chains' walk). The contacts and the loop are differenced
     /// alone, 5 contact evaluations a foot.
-    fn write_assembled_columns(&mut self, t: f64, y: &[f64], jacobian: &mut [f64]) {
+    /// `at_point`: the bodies are at `y` and the last evaluation's loads
+    /// are those of `(t, y)` (the residual pass at the point was the last),
+    /// so neither is computed again.
+    fn write_assembled_columns(&mut self, t: f64, y: &[f64], at_point: bool, jacobian: &mut [f64]) {
         let layout = self.layout;
         let n = layout.coordinates;
         let joints = self.chain.joints();
-        self.update_kinematics(y);
-        let e = self.loads(t, y);
+        let e = if at_point {
+            *self.evaluation()
+        } else {
+            self.update_kinematics(y);
+            self.loads(t, y)
+        };
         let slopes = [0, 1].map(|leg| self.contact_slopes(&e.deck, y, leg));
         let tip_slope = self.tip_moment_slope(t, y, &e);
         let belt_rates: f64 = (0..2)

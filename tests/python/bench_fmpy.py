@@ -9,15 +9,16 @@ also over the landing's 5 s, all in interleaved repeats, in two ways:
 - `doStep loop`: a bare FMU2Slave loop, one fmi2DoStep and one fmi2GetReal a step, which is
   fmpy's per-step floor.
 
-It prints the median wall and CPU times and the FlexGear/Baseline ratios (target of issue 3:
-simulate_fmu ratio <= 1.25), and FlexGearLanding's time per step against Baseline's per-step
-floor, the doStep loop (target: within 1.5 times). That floor is Baseline's doStep loop over the
-same 5 s: each run loads the shared object and instantiates (about 1 ms in fmpy for either FMU),
-which 20 s of steps would spread over four times as many steps as the landing's 5 s; the ratio
-to the 20-s floor is printed too. The output recorded is each FMU's first
-(FlexGearLanding's `fuselage.x`, read off the state); a last line gives FlexGearLanding's doStep
-loop reading `footR.normalForce` instead, an output that needs an evaluation of the model. It is a
-benchmark: it never fails on timing.
+It prints the least disturbed (smallest) wall and CPU time of each case's repeats, as the Rust
+benchmarks do (this machine is shared: medians moved by 5 % between runs), the FlexGear/Baseline
+ratios (target of issue 3: simulate_fmu ratio <= 1.25), and FlexGearLanding's time per step
+against Baseline's per-step floor, the doStep loop (target: within 1.5 times), twice: against
+Baseline's doStep loop over the same 5 s (the same experiment: each run loads the shared object
+and instantiates, about 1 ms in fmpy for either FMU), and over its 20 s, which spread those
+costs over four times as many steps. The output recorded is each FMU's first (FlexGearLanding's
+`fuselage.x`, read off the state); a last line gives FlexGearLanding's doStep loop reading
+`footR.normalForce` instead, an output that needs an evaluation of the model. It is a benchmark:
+it never fails on timing.
 
     .venv/bin/python tests/python/bench_fmpy.py [--repeats 5] [--stop-time 20] [--landing-stop-time 5] [--step 0.001]
 """
@@ -25,7 +26,6 @@ benchmark: it never fails on timing.
 from __future__ import annotations
 
 import argparse
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -103,24 +103,24 @@ def main() -> int:
         for _ in range(args.repeats):
             for label, run in runs.items():
                 samples[label].append(timed(run))
-        median = {
-            label: (statistics.median(w for w, _ in s), statistics.median(c for _, c in s))
+        least = {
+            label: (min(w for w, _ in s), min(c for _, c in s))
             for label, s in samples.items()
         }
-        for label, (wall, cpu) in median.items():
+        for label, (wall, cpu) in least.items():
             per_step[mode, label] = (wall / steps[label], cpu / steps[label])
             print(f"  {mode:13s} {label:15s} wall {wall:7.3f} s  cpu {cpu:7.3f} s  "
                   f"({1e6 * wall / steps[label]:6.2f} µs/step)")  # fmt: skip
-        wall_ratio = median["FlexGear"][0] / median["Baseline"][0]
-        cpu_ratio = median["FlexGear"][1] / median["Baseline"][1]
+        wall_ratio = least["FlexGear"][0] / least["Baseline"][0]
+        cpu_ratio = least["FlexGear"][1] / least["Baseline"][1]
         verdict = "within" if wall_ratio <= TARGET_RATIO else "ABOVE"
         print(f"  {mode:13s} ratio FlexGear/Baseline: wall {wall_ratio:.3f}, cpu {cpu_ratio:.3f} "
               f"({verdict} the {TARGET_RATIO} target)")  # fmt: skip
     landing_steps = steps["FlexGearLanding"]
     evaluated = do_step_loop(fmus["FlexGearLanding"], args.landing_stop_time, args.step, EVALUATED_OUTPUT)
     samples = [timed(evaluated) for _ in range(args.repeats)]
-    evaluated_wall, evaluated_cpu = (statistics.median(s) / landing_steps for s in zip(*samples))
-    for floor_label, what in ((landing_floor, "the target's floor"), ("Baseline", f"the {args.stop_time:g}-s floor")):
+    evaluated_wall, evaluated_cpu = (min(s) / landing_steps for s in zip(*samples))
+    for floor_label, what in ((landing_floor, f"the same {args.landing_stop_time:g} s"), ("Baseline", f"the {args.stop_time:g}-s floor")):
         floor_wall, floor_cpu = per_step["doStep loop", floor_label]
         print(f"  Baseline's doStep loop over {steps[floor_label]} steps ({what}): "
               f"{1e6 * floor_wall:.2f} µs wall, {1e6 * floor_cpu:.2f} µs cpu a step")  # fmt: skip
