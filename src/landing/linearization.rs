@@ -263,24 +263,22 @@ impl LandingPlant {
         for i in 0..n {
             jacobian[i * d + n + i] = 1.0;
         }
+        self.write_assembled_columns(t, y, at_point, jacobian);
         let mut point = std::mem::take(&mut self.linearization);
         point.argument.copy_from_slice(y);
-        self.write_assembled_columns(t, y, at_point, jacobian);
-        // The roll moves everything: one pass.
-        for j in [ROLL] {
-            let yj = y[j];
-            point.argument[j] = yj + self.increment(j, yj);
-            let delta = point.argument[j] - yj;
-            let rates = self.residual(t, &point.argument, &point.acceleration);
-            let slopes = point.difference(&self.dynamics, delta, rates);
-            for (i, c) in point.column.iter().enumerate() {
-                jacobian[(n + i) * d + j] = *c;
-            }
-            for (r, s) in slopes.iter().enumerate() {
-                jacobian[(2 * n + r) * d + j] = *s;
-            }
-            point.argument[j] = yj;
+        // The roll moves everything: one pass, its whole column.
+        let roll = y[ROLL];
+        point.argument[ROLL] = roll + self.increment(ROLL, roll);
+        let delta = point.argument[ROLL] - roll;
+        let rates = self.residual(t, &point.argument, &point.acceleration);
+        let slopes = point.difference(&self.dynamics, delta, rates);
+        for (i, c) in point.column.iter().enumerate() {
+            jacobian[(n + i) * d + ROLL] = *c;
         }
+        for (r, s) in slopes.iter().enumerate() {
+            jacobian[(2 * n + r) * d + ROLL] = *s;
+        }
+        point.argument[ROLL] = roll;
         // A leg's joint angles move only that leg (and the shared rows
         // through its shares): the same joint of both legs in one pass.
         let joints = (n - FUSELAGE_COORDINATES) / 2;
@@ -364,9 +362,9 @@ impl RateMotion {
     }
 }
 
-/// What an assembled column `x` applies to the bodies: `∂F_b/∂x` and
-/// `∂τ_b/∂x` in `Dynamics::forces` and `torques`, and the slopes of the
-/// rates.
+/// The rate rows of an assembled column `x`: `∂ż_R/∂x`, `∂ż_L/∂x`,
+/// `∂Ė_diss/∂x`, `∂Ė_in/∂x` (its loads on the bodies are in
+/// `Dynamics::forces` and `torques`).
 struct ColumnRates {
     bristle_rates: [f64; 2],
     dissipation: f64,
@@ -432,9 +430,10 @@ impl LandingPlant {
     /// against a residual pass each (the contact's exponential, the
     /// loop, the chains' walk). The contacts and the loop are differenced
     /// alone, 5 contact evaluations a foot.
-    /// `at_point`: the bodies are at `y` and the last evaluation's loads
-    /// are those of `(t, y)` (the residual pass at the point was the last),
-    /// so neither is computed again.
+    ///
+    /// With `at_point` the bodies are at `y` and the last evaluation's
+    /// loads are those of `(t, y)` (the residual pass at the point was the
+    /// last), so neither is computed again.
     fn write_assembled_columns(&mut self, t: f64, y: &[f64], at_point: bool, jacobian: &mut [f64]) {
         let layout = self.layout;
         let n = layout.coordinates;
@@ -447,10 +446,8 @@ impl LandingPlant {
         };
         let slopes = [0, 1].map(|leg| self.contact_slopes(&e.deck, y, leg));
         let tip_slope = self.tip_moment_slope(t, y, &e);
-        let belt_rates: f64 = (0..2)
-            .flat_map(|leg| (0..joints).map(move |j| (leg, j)))
-            .map(|(leg, j)| y[n + self.kinematics.coordinate(leg, j)])
-            .sum();
+        // Both belts' rates: every joint rate, right leg then left.
+        let belt_rates: f64 = y[n + FUSELAGE_COORDINATES..2 * n].iter().sum();
         for column in [X, Y] {
             let feet = [0, 1].map(|leg| slopes[leg].position[column]);
             let rates = self.load_feet(&feet);
