@@ -26,6 +26,7 @@ it never fails on timing.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 from pathlib import Path
@@ -80,6 +81,15 @@ def main() -> int:
     parser.add_argument("--landing-stop-time", type=float, default=5.0)
     parser.add_argument("--step", type=float, default=1e-3)
     args = parser.parse_args()
+    if args.repeats < 1:
+        parser.error(f"--repeats must be at least 1, got {args.repeats}")
+    for option, value in (("--step", args.step), ("--stop-time", args.stop_time),
+                          ("--landing-stop-time", args.landing_stop_time)):  # fmt: skip
+        if not (math.isfinite(value) and value > 0):
+            parser.error(f"{option} must be a number > 0, got {value}")
+    if args.step > min(args.stop_time, args.landing_stop_time):
+        parser.error(f"--step ({args.step:g} s) must not exceed the stop times "
+                     f"({args.stop_time:g} s, {args.landing_stop_time:g} s)")  # fmt: skip
 
     fmus = {name: Fmu(locate_fmu(name)) for name in MODELS}
     #: Baseline over the landing's experiment: the floor of the landing target.
