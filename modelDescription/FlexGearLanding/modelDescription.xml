@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexGearLanding" guid="{75f93806-4ee5-3859-8ce5-406235a0e3f6}" description="Touchdown and levelling of a VTOL UAV on a rolling, heaving deck: free fuselage, compliant legs as pseudo-rigid-body chains (PRB 3R or Hencky), penalty contact with LuGre friction, belt-driven levelling, landing loads, slide and tip-over margin" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexGearLanding" guid="{8f444aaa-27ef-cfd2-9c5f-3fd932293468}" description="Touchdown and levelling of a VTOL UAV on a rolling, heaving deck: free fuselage, compliant legs as pseudo-rigid-body chains (PRB 3R or Hencky), penalty contact with LuGre friction, belt-driven levelling, landing loads, slide and tip-over margin" author="FlexGear project" version="0.1.0" copyright="FlexGear project" license="MIT" generationTool="flexgear build-fmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FlexGearLanding" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -241,7 +241,7 @@
       <Real unit="1" min="0" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="solver.maxStep" valueReference="102" description="Largest internal integration step" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0" start="0.05"/>
+      <Real unit="s" min="0" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="deck.x" valueReference="200" description="Horizontal position of the landing spot D (= DeckMotion sway, &gt; 0 to starboard)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>

@@ -290,16 +290,18 @@ impl Default for LandingParams {
             // ones: contact cannot be stepped over (the deck is a
             // half-plane, so a step that ends below it is rejected, and a
             // step through a bounce would end deep in penetration), and the
-            // peaks of the landing come in short steps. 0.05 s against
-            // 0.01 s: 719 steps instead of 1012 for the default landing,
-            // positions within 9e-8 m of a run at tolerance 1e-12 either
-            // way, peaks equal to 5 digits (`benches/landing.rs`; measured
-            // with the bristles weighted against the leg length, before
-            // the foot's diameter took its place: 491 steps now).
+            // peaks of the landing come in short steps. On the default
+            // landing in 1-ms communication steps, 0.05 / 0.1 / 0.2 / 0.5 s
+            // take 498 / 466 / 450 / 442 steps, with the positions at every
+            // point within 4.2 / 3.3 / 3.3 / 4.5e-7 m of a run at tolerance
+            // 1e-12 and the held peaks equal to 5 digits; the uniform chain
+            // with N = 10 takes 459 / 416 / 396 / 405 (more rejections
+            // above 0.2 s). Landings sliding sideways or onto a rolled
+            // fuselage gain 6-7 % at 0.2 s.
             solver: SolverParams {
                 relative_tolerance: 1e-6,
                 absolute_tolerance: 1e-6,
-                max_step: 0.05,
+                max_step: 0.2,
             },
         }
     }

@@ -83,7 +83,7 @@ fmi2_export::variable_table! {
     INIT_ROLL_RATE = 95: real_parameter("init.rollRate", "Fuselage roll rate at the start", Fixed, Kind::real("rad/s", DEG_PER_S), 0.0, init.roll_rate);
     SOLVER_RELATIVE_TOLERANCE = 100: real_parameter("solver.relativeTolerance", "Relative tolerance of the integrator's local error (fmi2SetupExperiment's tolerance overrides it)", Tunable, Kind::real("1", None).with_min(0.0).with_max(1.0), 1e-6, solver.relative_tolerance);
     SOLVER_ABSOLUTE_TOLERANCE = 101: real_parameter("solver.absoluteTolerance", "Absolute tolerance of the local error, in state units (m, rad, m/s, rad/s)", Tunable, Kind::real("1", None).with_min(0.0), 1e-6, solver.absolute_tolerance);
-    SOLVER_MAX_STEP = 102: real_parameter("solver.maxStep", "Largest internal integration step", Tunable, Kind::real("s", None).with_min(0.0), 0.05, solver.max_step);
+    SOLVER_MAX_STEP = 102: real_parameter("solver.maxStep", "Largest internal integration step", Tunable, Kind::real("s", None).with_min(0.0), 0.2, solver.max_step);
     DECK_X = 200: input("deck.x", "Horizontal position of the landing spot D (= DeckMotion sway, > 0 to starboard)", Kind::real("m", None), deck_x);
     DECK_Y = 201: input("deck.y", "Height of the landing spot D (= -DeckMotion heave, > 0 up)", Kind::real("m", None), deck_y);
     DECK_ROLL = 202: input("deck.roll", "Deck roll phi, counter-clockwise positive seen from astern (= -DeckMotion roll)", Kind::real("rad", DEG), deck_roll);
