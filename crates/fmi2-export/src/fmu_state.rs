@@ -15,7 +15,7 @@
 //! length-prefixed (u64); optional times are a flag byte and an f64. The CRC-32
 //! (`crc32fast`, IEEE 802.3 polynomial) covers every byte before it.
 
-use super::guid::guid;
+use super::guid::static_guid;
 use super::instance::Run;
 use super::model::{Fmi2Model, ModelError};
 use super::state::State;
@@ -177,7 +177,7 @@ pub fn serialize<M: Fmi2Model>(snapshot: &Snapshot<M>) -> Vec<u8> {
     e.u32(FORMAT_VERSION);
     e.u64(0); // total length, patched below
     e.bytes(info.model_identifier.as_bytes());
-    e.bytes(guid(info).as_bytes());
+    e.bytes(static_guid(info).as_bytes());
     e.u8(snapshot.run.state.to_byte());
     e.opt_f64(snapshot.run.stop_time);
     e.opt_f64(snapshot.run.discarded_at);
@@ -222,7 +222,7 @@ pub fn deserialize<M: Fmi2Model>(bytes: &[u8]) -> Result<Snapshot<M>, ModelError
     }
     let identifier = d.bytes()?;
     let their_guid = d.bytes()?;
-    let our_guid = guid(info);
+    let our_guid = static_guid(info);
     if identifier != info.model_identifier.as_bytes() || their_guid != our_guid.as_bytes() {
         return Err(ModelError::new(format!(
             "serialized FMU state belongs to {} {}, not {} {our_guid}",

@@ -18,7 +18,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::access::check_sorted;
 use super::fmu_state::Snapshot;
-use super::guid::guid;
+use super::guid::static_guid;
 use super::instance::Instance;
 use super::logger::{Logger, LOG_CALLS, LOG_STATUS_ERROR, LOG_STATUS_FATAL};
 use super::model::Fmi2Model;
@@ -164,7 +164,7 @@ unsafe fn check_instantiation<M: Fmi2Model>(
     }
     // SAFETY: by the caller's contract.
     let given = unsafe { c_str(fmu_guid, "fmuGUID") }?;
-    let ours = guid(M::info());
+    let ours = static_guid(M::info());
     if given.to_bytes() == ours.as_bytes() {
         Ok(())
     } else {

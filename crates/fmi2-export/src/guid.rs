@@ -10,6 +10,7 @@
 //! the same on every build and machine.
 
 use std::fmt::Write as _;
+use std::sync::{Mutex, PoisonError};
 
 use sha2::{Digest, Sha256};
 
@@ -27,6 +28,27 @@ pub fn guid(info: &ModelInfo) -> String {
         &hex[16..20],
         &hex[20..32]
     )
+}
+
+/// The GUID of a description that lives as long as the program (a model's
+/// [`Table::info`](crate::Table::info)), hashed on the first call only:
+/// `fmi2Instantiate` and the FMU-state codec compare against it on every
+/// call, and hashing the landing FMU's 200-odd variables costs about 1.5
+/// million instructions, a third of a millisecond. Keyed by the
+/// description's address, which a `'static` value never gives up; the few
+/// models of a program leak one string each.
+pub fn static_guid(info: &'static ModelInfo) -> &'static str {
+    static KNOWN: Mutex<Vec<(usize, &'static str)>> = Mutex::new(Vec::new());
+    let address = std::ptr::from_ref(info) as usize;
+    // A panic while the list was held cannot leave a wrong entry: an entry
+    // is pushed whole, after its hash.
+    let mut known = KNOWN.lock().unwrap_or_else(PoisonError::into_inner);
+    if let Some(&(_, cached)) = known.iter().find(|(a, _)| *a == address) {
+        return cached;
+    }
+    let computed: &'static str = Box::leak(guid(info).into_boxed_str());
+    known.push((address, computed));
+    computed
 }
 
 /// A float as its bit pattern (exact, no formatting choices).

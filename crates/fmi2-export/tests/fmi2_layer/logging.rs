@@ -1,7 +1,7 @@
 //! Logging through the importer's callback, gated by category, and the GUID.
 
 use fmi2_export::entry as e;
-use fmi2_export::guid::guid;
+use fmi2_export::guid::{guid, static_guid};
 use fmi2_export::types::*;
 use fmi2_export::variable::{ModelInfo, Start, Variable};
 use fmi2_export::Table;
@@ -161,6 +161,20 @@ fn the_guid_is_a_deterministic_hash_of_the_interface() {
     }
     let described = guid(leaked_info(|v| v[0].description = "reworded"));
     assert_eq!(described, g, "a description is not interface");
+}
+
+#[test]
+fn the_cached_guid_is_each_descriptions_own_hash() {
+    // Two descriptions alive at once, asked in turn: each gets its own hash,
+    // and a second call returns the first call's string itself.
+    let other = leaked_info(|v| v[0].name = "p.renamed");
+    let probe = static_guid(Probe::info());
+    let renamed = static_guid(other);
+    assert_eq!(probe, guid(Probe::info()));
+    assert_eq!(renamed, guid(other));
+    assert_ne!(probe, renamed);
+    assert!(std::ptr::eq(probe, static_guid(Probe::info())));
+    assert!(std::ptr::eq(renamed, static_guid(other)));
 }
 
 /// Steps `s` by 1 s from `from` to `to` s with `in.real = 600`, so that
