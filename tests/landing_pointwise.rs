@@ -10,7 +10,7 @@ use flexgear::landing::{LandingOutputs, LandingParams, LandingPlant};
 use flexgear::model::Signal;
 use flexgear::solver::stiff::StiffSystem;
 use landing_support::{uniform, Random};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 /// An input `value + slope (t - origin)`.
 fn ramp(value: f64, slope: f64, origin: f64) -> Signal {
@@ -61,6 +61,52 @@ fn mass_matrix_is_symmetric_positive_definite() {
             assert_eq!(m, m.transpose(), "M not symmetric");
             let smallest = m.symmetric_eigenvalues().min();
             assert!(smallest > 0.0, "smallest eigenvalue {smallest}");
+        }
+    }
+}
+
+/// `M q̈ = Q` after the solve, relative to `max|M| max|q̈| + max|Q|`: the
+/// factorization and both substitutions round each of the `n ≤ 17` terms of
+/// a row a few times (about 1e-15 each), with a margin.
+const SOLVE_RESIDUAL_TOL: f64 = 1e-12;
+
+#[test]
+fn accelerations_solve_the_equations_of_motion_free_and_held() {
+    // The solve factors `M` legs first, then the fuselage's Schur
+    // complement (`dynamics.rs`); checked here against `M` and `Q`
+    // assembled apart, with the fuselage free and held (its rows locked).
+    let mut rng = Random::new(5);
+    for base in chains() {
+        for hold in [false, true] {
+            let params = LandingParams {
+                hold_fuselage: hold,
+                ..base
+            };
+            let mut plant = LandingPlant::new(&params).unwrap();
+            let layout = plant.layout;
+            let n = layout.coordinates;
+            let first = if hold { FUSELAGE_COORDINATES } else { 0 };
+            let free = n - first;
+            for _ in 0..SAMPLES {
+                let y = random_state(&plant, &mut rng);
+                let m = DMatrix::from_row_slice(n, n, plant.mass_matrix(&y));
+                let q = DVector::from_column_slice(plant.generalized_forces(0.0, &y));
+                let mut dy = vec![0.0; layout.dimension()];
+                plant.rhs(0.0, &y, &mut dy).unwrap();
+                let a = DVector::from_column_slice(&dy[layout.qd()]);
+                assert!(
+                    a.rows(0, first).iter().all(|&v| v == 0.0),
+                    "held coordinates accelerate: {a}"
+                );
+                let m_free = m.view((first, first), (free, free));
+                let residual = m_free * a.rows(first, free) - q.rows(first, free);
+                let scale = m_free.amax() * a.amax() + q.amax();
+                assert!(
+                    residual.amax() <= SOLVE_RESIDUAL_TOL * scale,
+                    "hold {hold}: |M a - Q| = {:e} against {scale:e}",
+                    residual.amax()
+                );
+            }
         }
     }
 }
