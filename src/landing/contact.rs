@@ -253,6 +253,20 @@ impl ContactSlope {
     }
 }
 
+impl std::ops::Add for ContactSlope {
+    type Output = ContactSlope;
+
+    /// The slope along the sum of two directions.
+    fn add(self, other: ContactSlope) -> ContactSlope {
+        ContactSlope {
+            force: self.force + other.force,
+            bristle_rate: self.bristle_rate + other.bristle_rate,
+            dissipation: self.dissipation + other.dissipation,
+            deck_power: self.deck_power + other.deck_power,
+        }
+    }
+}
+
 /// The slopes of a foot's contact along its centre's `x` and `y`, its
 /// velocity's `x` and `y`, and its bristle state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -90,9 +90,6 @@ pub struct Dynamics {
     moments: [Vec<MassMoments>; 2],
     /// Per leg, the wrench on `B_ij` for each joint.
     wrenches: [Vec<Wrench>; 2],
-    /// Per leg, the wrench on all its bodies (segments and foot): its
-    /// share of the fuselage rows `Q_x`, `Q_y`, `Q_θ`.
-    pub leg_wrenches: [Wrench; 2],
     /// Applied force on each body at its centre of mass \[N\] (set by the caller).
     pub forces: Vec<Vector2<f64>>,
     /// Applied couple on each body \[N·m\] (set by the caller).
@@ -120,7 +117,6 @@ impl Dynamics {
                 vec![Wrench::default(); joints],
                 vec![Wrench::default(); joints],
             ],
-            leg_wrenches: [Wrench::default(); 2],
             forces: vec![Vector2::zeros(); bodies],
             torques: vec![0.0; bodies],
             mass_matrix: vec![0.0; n * n],
@@ -216,7 +212,6 @@ impl Dynamics {
                 set = sum(set, wrench_of(first + joint));
                 *wrench = set;
             }
-            self.leg_wrenches[leg] = set;
             total = sum(total, set);
         }
         let q = &mut self.generalized;

@@ -23,41 +23,50 @@
 //! - `ż` and `Ė` do not depend on `a`: their rows come with the same
 //!   columns.
 //!
-//! The columns of `∂r/∂x` come in two kinds:
+//! Every column of `∂r/∂x` is assembled from what its state moves
+//! ([`LandingPlant::write_assembled_columns`]), from the one residual pass
+//! at the point, with only the contacts (five evaluations a foot) and the
+//! loop's command differenced, alone:
 //!
-//! - **Assembled** (`x`, `y`, every rate, both bristle states:
-//!   [`LandingPlant::write_assembled_columns`]). What such a state moves
-//!   is known in closed form: `x` and `y` move only the feet against the
-//!   deck; a bristle state only its foot's friction; a rate the feet's
-//!   velocities, the velocity products `J̇_b q̇` (whose slope is
-//!   `2 Ĩ (v_b - v_pivot)` on each body the rate turns), its joint's
-//!   damper and, for `θ̇`, the loop. Each column's body loads are
-//!   projected as `Q` is, O(N); only the contacts (five evaluations a
-//!   foot) and the loop are differenced, alone.
-//! - **Differenced** (`θ` and the joint angles, which turn the bodies and
-//!   with them `M`, the d'Alembert forces and every load): a forward
-//!   difference of `r`, one O(N) pass over the chains
-//!   (`Kinematics::update` with `a₀`) each. A joint angle of one leg moves
-//!   only that leg's bodies: the other leg's rows of `r` and its foot's
-//!   `ż` do not change, and the rows both legs share (the fuselage's
-//!   `r_x`, `r_y`, `r_θ`, `Ė_diss`, `Ė_in`) are sums of one share per leg
-//!   (the wrench on the leg's bodies, its dampers' and foot's powers). So
-//!   one pass shifts the same joint of both legs and gives both columns,
-//!   each from its own leg's rows and shares.
+//! - **`x`, `y`** move only the feet against the deck; **a bristle state**
+//!   only its foot's friction.
+//! - **A rate** moves the feet's velocities, the velocity products
+//!   `J̇_b q̇` (whose slope is `2 Ĩ (v_b − v_pivot)` on each body the rate
+//!   turns), its joint's damper and, for `θ̇`, the loop.
+//! - **A rotation** (`θ`, or a joint angle) turns the bodies beyond its
+//!   pivot `P` rigidly: their positions, velocities and accelerations
+//!   relative to `P` turn with it, `∂u_b/∂q_c = Ĩ (u_b − u_P)` for each of
+//!   them (the links' rates and accelerations are sums that do not depend
+//!   on `q`). So the feet move against the deck along `Ĩ (ρ_foot − P)` and
+//!   `Ĩ (v_foot − v_P)`, each d'Alembert force `−m_b A_b` changes by
+//!   `−m_b Ĩ (A_b − A_P)` (this is `(∂M/∂q) a₀` and the slope of the
+//!   velocity products together), `θ` turns the thrust (`Ĩ F_T`) and
+//!   steers the loop, and a joint's spring adds `−k_j`. The loads'
+//!   projections turn too: with `D_k = Σ_{b∈B_k} (ρ_b − P_k)·F_b` over the
+//!   bodies `B_k` that rotation `k` turns (the point's forces `F_b`),
 //!
-//! So a Jacobian takes `N + 2` residual passes (the point's, `θ`'s, one per
-//! joint pair: 5 for PRB 3R), where differencing every column took
-//! `2N + 7` (13) and the assembled columns cost about a fifth of a pass
-//! each: on the default landing's 1-ms loop, 4.5 % fewer instructions in
-//! all. A plain forward-difference Jacobian evaluates the whole right-hand
-//! side (kinematics, `M`, its factorization, `Q`) once per column: O(n⁴) a
-//! Jacobian for `n = 3 + 2N` coordinates, against O(n³) here. The
-//! increments are in `LandingPlant::increment`.
+//!   ```text
+//!   ∂Q_c'/∂q_c |_F = Σ_{b∈B_c'} ∂ρ_b × F_b − ∂P_c' × F̄_c' = −D_k,
+//!   ```
+//!
+//!   `k` the more distal of `c` and `c'` on one chain (`θ` is proximal to
+//!   every joint; zero between the legs; `Ĩu × F = −u·F`): a symmetric
+//!   geometric stiffness, O(N) sums and O(N²) entries.
+//!
+//! Each column's body loads are projected as `Q` is, O(N). So a Jacobian
+//! takes one residual pass (the point's) and `4N + 8` projections (20 for
+//! PRB 3R, about a fifth of a pass each), where differencing `θ` and the
+//! joint angles took `N + 2` passes (5) and differencing every column
+//! `2N + 7` (13): on the default landing's 1-ms loop, assembling the
+//! rotations cut 7 % of the instructions. A plain
+//! forward-difference Jacobian evaluates the whole right-hand side
+//! (kinematics, `M`, its factorization, `Q`) once per column: O(n⁴) a
+//! Jacobian for `n = 3 + 2N` coordinates, against O(n³) here.
 
 use super::contact::{ContactSlope, ContactSlopes, Deck};
 use super::dynamics::Dynamics;
-use super::kinematics::{Point, FUSELAGE_COORDINATES, ROLL, X, Y};
-use super::plant::{Evaluation, LandingError, LandingPlant, Layout};
+use super::kinematics::{Point, FUSELAGE_COORDINATES, RIGID_BODIES, ROLL, X, Y};
+use super::plant::{Evaluation, LandingError, LandingPlant};
 use crate::model::leg::rotate_quarter;
 use nalgebra::Vector2;
 
@@ -66,36 +75,6 @@ const ROOT_EPSILON: f64 = 1.0 / (1u64 << 26) as f64;
 
 /// `ż_R, ż_L, Ė_diss, Ė_in`: the states after `q` and `v`, in order.
 pub(super) const RATES: usize = 4;
-
-/// What one leg contributes to the rows that both legs share: the
-/// fuselage rows of `r` (the wrench on the leg's bodies), its foot's
-/// bristle rate, and its shares of `Ė_diss` and `Ė_in`. A coordinate of
-/// one leg changes nothing of the other leg's.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct LegShares {
-    /// `F̄_x`, `F̄_y`, `M̄` of the leg's bodies.
-    wrench: [f64; FUSELAGE_COORDINATES],
-    /// `ż`, `Ė_diss` share, `Ė_in` share.
-    bristle_rate: f64,
-    dissipation: f64,
-    input_power: f64,
-}
-
-impl LegShares {
-    /// Both legs' shares in the last pass of `plant`.
-    fn of(plant: &LandingPlant) -> [LegShares; 2] {
-        let e = plant.evaluation();
-        [0, 1].map(|leg| {
-            let w = plant.dynamics.leg_wrenches[leg];
-            LegShares {
-                wrench: [w.force.x, w.force.y, w.moment],
-                bristle_rate: e.feet[leg].bristle_rate,
-                dissipation: e.leg_dissipation[leg],
-                input_power: e.leg_input_power[leg],
-            }
-        })
-    }
-}
 
 /// The plant's point of linearization: where its last full evaluation
 /// was, with what the differences start from. Allocated once, in
@@ -111,29 +90,27 @@ pub(super) struct Linearization {
     acceleration: Vec<f64>,
     /// `ż_R, ż_L, Ė_diss, Ė_in` at the point.
     rates: [f64; RATES],
-    /// `r` at the point (`Q - M a₀`: zero but for rounding), once known,
-    /// with each leg's shares of it.
+    /// `r` at the point (`Q - M a₀`: zero but for rounding), once known.
     residual: Vec<f64>,
-    shares: [LegShares; 2],
     residual_known: bool,
-    /// `y + δ_j e_j`.
-    argument: Vec<f64>,
-    /// One column of `∂r/∂x`, then of `∂a/∂x`.
+    /// `D_k` of each leg's joints (module documentation), at the point.
+    dot_moments: [Vec<f64>; 2],
+    /// The column of `∂r/∂t`, then of `∂a/∂t`.
     column: Vec<f64>,
 }
 
 impl Linearization {
     /// Buffers for `coordinates` coordinates and `dimension` states.
     pub(super) fn new(coordinates: usize, dimension: usize) -> Self {
+        let joints = (coordinates - FUSELAGE_COORDINATES) / 2;
         Linearization {
             time: None,
             state: vec![0.0; dimension],
             acceleration: vec![0.0; coordinates],
             rates: [0.0; RATES],
             residual: vec![0.0; coordinates],
-            shares: [LegShares::default(); 2],
             residual_known: false,
-            argument: vec![0.0; dimension],
+            dot_moments: [0, 1].map(|_| vec![0.0; joints]),
             column: vec![0.0; coordinates],
         }
     }
@@ -178,39 +155,6 @@ impl Linearization {
     }
 }
 
-impl Linearization {
-    /// Column `j` (a state of leg `leg`, shifted by `delta` in the last
-    /// pass, with the other leg's like state) of `∂r/∂x` and of the rate
-    /// rows: the leg's own rows of `r` from the pass, the fuselage rows and
-    /// the shared rates from the leg's shares, the other leg's rows zero.
-    #[allow(clippy::too_many_arguments)]
-    fn write_leg_column(
-        &self,
-        jacobian: &mut [f64],
-        layout: Layout,
-        dynamics: &Dynamics,
-        shares: &[LegShares; 2],
-        leg: usize,
-        j: usize,
-        delta: f64,
-    ) {
-        let (n, d) = (layout.coordinates, layout.dimension());
-        let joints = (n - FUSELAGE_COORDINATES) / 2;
-        let (now, base) = (&shares[leg], &self.shares[leg]);
-        let slope = |a: f64, b: f64| (a - b) / delta;
-        for i in 0..FUSELAGE_COORDINATES {
-            jacobian[(n + i) * d + j] = slope(now.wrench[i], base.wrench[i]);
-        }
-        let own = FUSELAGE_COORDINATES + leg * joints..FUSELAGE_COORDINATES + (leg + 1) * joints;
-        for i in own {
-            jacobian[(n + i) * d + j] = slope(dynamics.generalized[i], self.residual[i]);
-        }
-        jacobian[layout.bristle(leg) * d + j] = slope(now.bristle_rate, base.bristle_rate);
-        jacobian[layout.dissipated() * d + j] = slope(now.dissipation, base.dissipation);
-        jacobian[layout.input() * d + j] = slope(now.input_power, base.input_power);
-    }
-}
-
 impl LandingPlant {
     /// Makes `(t, y)` the point of linearization: the full evaluation
     /// there (unless it was the last one) and `r` at it. Whether `r` was
@@ -225,26 +169,24 @@ impl LandingPlant {
             let mut point = std::mem::take(&mut self.linearization);
             self.residual(t, y, &point.acceleration);
             point.residual.copy_from_slice(&self.dynamics.generalized);
-            point.shares = LegShares::of(self);
             point.residual_known = true;
             self.linearization = point;
         }
         Ok(computed)
     }
 
-    /// The forward-difference increment of state `j` at the value `yj`.
-    /// The plant is affine in the bristle states (LuGre's `ż` and `F_t`
-    /// are linear in `z` at fixed `q`, `v`), so their columns are exact
-    /// for any increment: they take `μ_s/σ₀`, the largest sticking
-    /// deflection, far above the rounding of `r` (whose terms `M a₀` reach
-    /// 1e6 in violent poses). The coordinates and rates take
-    /// `√ε max(|y_j|, 1)`.
-    fn increment(&self, j: usize, yj: f64) -> f64 {
+    /// The forward-difference increment of a bristle state at the value
+    /// `z`. The plant is affine in the bristle states (LuGre's `ż` and
+    /// `F_t` are linear in `z` at fixed `q`, `v`), so their columns are
+    /// exact for any increment: they take `μ_s/σ₀`, the largest sticking
+    /// deflection, far above the rounding of the contact's force; with
+    /// friction off, `√ε max(|z|, 1)` (nothing depends on `z` then).
+    fn bristle_increment(&self, z: f64) -> f64 {
         let friction = &self.params.friction;
-        if j >= 2 * self.layout.coordinates && friction.is_on() {
+        if friction.is_on() {
             friction.static_coefficient / friction.sigma0
         } else {
-            ROOT_EPSILON * yj.abs().max(1.0)
+            ROOT_EPSILON * z.abs().max(1.0)
         }
     }
 
@@ -255,52 +197,23 @@ impl LandingPlant {
         y: &[f64],
         jacobian: &mut [f64],
     ) -> Result<(), LandingError> {
-        let at_point = self.linearize_at(t, y)?;
+        if !self.linearize_at(t, y)? {
+            // `r` was known from an earlier pass; the bodies and loads may
+            // have moved since. The point's pass again, bit for bit.
+            let point = std::mem::take(&mut self.linearization);
+            self.residual(t, y, &point.acceleration);
+            self.linearization = point;
+        }
         let layout = self.layout;
         let (n, d) = (layout.coordinates, layout.dimension());
-        let first = self.first_free();
         jacobian.fill(0.0);
         for i in 0..n {
             jacobian[i * d + n + i] = 1.0;
         }
-        self.write_assembled_columns(t, y, at_point, jacobian);
-        let mut point = std::mem::take(&mut self.linearization);
-        point.argument.copy_from_slice(y);
-        // The roll moves everything: one pass, its whole column.
-        let roll = y[ROLL];
-        point.argument[ROLL] = roll + self.increment(ROLL, roll);
-        let delta = point.argument[ROLL] - roll;
-        let rates = self.residual(t, &point.argument, &point.acceleration);
-        let slopes = point.difference(&self.dynamics, delta, rates);
-        for (i, c) in point.column.iter().enumerate() {
-            jacobian[(n + i) * d + ROLL] = *c;
-        }
-        for (r, s) in slopes.iter().enumerate() {
-            jacobian[(2 * n + r) * d + ROLL] = *s;
-        }
-        point.argument[ROLL] = roll;
-        // A leg's joint angles move only that leg (and the shared rows
-        // through its shares): the same joint of both legs in one pass.
-        let joints = (n - FUSELAGE_COORDINATES) / 2;
-        let pairs = (0..joints)
-            .map(|j| FUSELAGE_COORDINATES + j)
-            .map(|right| [right, right + joints]);
-        for columns in pairs {
-            let deltas = columns.map(|j| {
-                point.argument[j] = y[j] + self.increment(j, y[j]);
-                point.argument[j] - y[j]
-            });
-            self.residual(t, &point.argument, &point.acceleration);
-            let shares = LegShares::of(self);
-            for (leg, (&j, delta)) in columns.iter().zip(deltas).enumerate() {
-                point.write_leg_column(jacobian, layout, &self.dynamics, &shares, leg, j, delta);
-                point.argument[j] = y[j];
-            }
-        }
-        self.linearization = point;
+        self.write_assembled_columns(t, y, jacobian);
         // ∂a/∂x = M⁻¹ ∂r/∂x: the acceleration rows are an n × d block.
         self.dynamics
-            .solve_factored_rows(first, &mut jacobian[n * d..2 * n * d], d);
+            .solve_factored_rows(self.first_free(), &mut jacobian[n * d..2 * n * d], d);
         Ok(())
     }
 
@@ -337,10 +250,10 @@ impl LandingPlant {
     }
 }
 
-/// What a rate `q̇_c` moves: everything along a direction (`x`, `y`), or
-/// the bodies `bodies` about `pivot` (`θ`: all, about `C`; a joint: those
-/// beyond it on leg `leg`).
-enum RateMotion {
+/// What a coordinate `q_c` or its rate moves: everything along a
+/// direction (`x`, `y`), or the bodies `bodies` about `pivot` (`θ`: all,
+/// about `C`; a joint: those beyond it on leg `leg`).
+enum Motion {
     Translation(Vector2<f64>),
     Rotation {
         pivot: Point,
@@ -349,17 +262,41 @@ enum RateMotion {
     },
 }
 
-impl RateMotion {
-    /// The velocity per unit rate of foot `leg`, at `foot` (relative to `C`).
-    fn foot_velocity(&self, leg: usize, foot: Vector2<f64>) -> Vector2<f64> {
+impl Motion {
+    /// The pivot of a rotation that turns foot `leg`.
+    fn pivot_turning(&self, leg: usize) -> Option<&Point> {
         match self {
-            RateMotion::Translation(direction) => *direction,
-            RateMotion::Rotation {
+            Motion::Rotation {
                 leg: Some(turned), ..
-            } if *turned != leg => Vector2::zeros(),
-            RateMotion::Rotation { pivot, .. } => rotate_quarter(foot - pivot.position),
+            } if *turned != leg => None,
+            Motion::Rotation { pivot, .. } => Some(pivot),
+            Motion::Translation(_) => None,
         }
     }
+
+    /// The velocity per unit rate of foot `leg`, at `foot` (relative to
+    /// `C`); for a rotation, also the foot's displacement per unit angle.
+    fn foot_velocity(&self, leg: usize, foot: Vector2<f64>) -> Vector2<f64> {
+        match self {
+            Motion::Translation(direction) => *direction,
+            Motion::Rotation { .. } => self
+                .pivot_turning(leg)
+                .map_or_else(Vector2::zeros, |pivot| {
+                    rotate_quarter(foot - pivot.position)
+                }),
+        }
+    }
+}
+
+/// What a rotation column needs beyond the point: the coordinate, the
+/// feet's contact slopes, the tip moments' slope in `θ`, both belts' rates,
+/// and `D_θ`.
+struct RotationColumn<'a> {
+    c: usize,
+    slopes: &'a [ContactSlopes; 2],
+    tip_slope: f64,
+    belt_rates: f64,
+    roll_dot_moment: f64,
 }
 
 /// The rate rows of an assembled column `x`: `∂ż_R/∂x`, `∂ż_L/∂x`,
@@ -390,7 +327,7 @@ impl LandingPlant {
         };
         let at_centre = |c: Vector2<f64>| self.foot_contact(deck, &c, &velocity, z);
         let at_velocity = |v: Vector2<f64>| self.foot_contact(deck, &centre, &v, z);
-        let shifted = z + self.increment(z_index, z);
+        let shifted = z + self.bristle_increment(z);
         ContactSlopes {
             position: [0, 1].map(|axis| along(centre, axis, &at_centre)),
             velocity: [0, 1].map(|axis| along(velocity, axis, &at_velocity)),
@@ -402,8 +339,9 @@ impl LandingPlant {
         }
     }
 
-    /// The columns of `x`, `y`, every rate and both bristle states, from
-    /// what each moves: assembled, not differenced.
+    /// Every column of `∂r/∂x` and of the rate rows, from what each state
+    /// moves (the module documentation), with the bodies, loads and forces
+    /// of the residual pass at `(t, y)` in place.
     ///
     /// - **`x`, `y`** move the feet against the deck and nothing else
     ///   (gravity, thrust, `M` and the loop do not see them): `∂F_i/∂x` of
@@ -424,28 +362,21 @@ impl LandingPlant {
     ///   `-m_b J̇_b q̇` changes by `-2 m_b Ĩ (v_b - v_{P_c})`, from the
     ///   velocities the kinematics already hold. `x` and `y` rates turn
     ///   nothing.
+    /// - **A rotation `q_c`** turns what is beyond its pivot
+    ///   ([`LandingPlant::write_rotation_column`]).
     ///
     /// Each column's body loads are projected by the same
     /// [`Dynamics::assemble_generalized_forces`] as `Q`: O(N) a column,
     /// against a residual pass each (the contact's exponential, the
     /// loop, the chains' walk). The contacts and the loop are differenced
     /// alone, 5 contact evaluations a foot.
-    ///
-    /// With `at_point` the bodies are at `y` and the last evaluation's
-    /// loads are those of `(t, y)` (the residual pass at the point was the
-    /// last), so neither is computed again.
-    fn write_assembled_columns(&mut self, t: f64, y: &[f64], at_point: bool, jacobian: &mut [f64]) {
+    fn write_assembled_columns(&mut self, t: f64, y: &[f64], jacobian: &mut [f64]) {
         let layout = self.layout;
         let n = layout.coordinates;
-        let joints = self.chain.joints();
-        let e = if at_point {
-            *self.evaluation()
-        } else {
-            self.update_kinematics(y);
-            self.loads(t, y)
-        };
+        let e = *self.evaluation();
+        let roll_dot_moment = self.hold_dot_moments();
         let slopes = [0, 1].map(|leg| self.contact_slopes(&e.deck, y, leg));
-        let tip_slope = self.tip_moment_slope(t, y, &e);
+        let [roll_slope, rate_slope] = self.tip_moment_slopes(t, y, &e);
         // Both belts' rates: every joint rate, right leg then left.
         let belt_rates: f64 = y[n + FUSELAGE_COORDINATES..2 * n].iter().sum();
         for column in [X, Y] {
@@ -459,15 +390,25 @@ impl LandingPlant {
             let rates = self.load_feet(&feet);
             self.write_assembled_column(jacobian, layout.bristle(leg), rates);
         }
+        for c in ROLL..n {
+            let turn = RotationColumn {
+                c,
+                slopes: &slopes,
+                tip_slope: roll_slope,
+                belt_rates,
+                roll_dot_moment,
+            };
+            self.write_rotation_column(jacobian, &e, turn);
+        }
         for c in 0..n {
-            let motion = self.rate_motion(c, y);
+            let motion = self.motion(c);
             let feet = [0, 1].map(|leg| {
                 let foot_rate =
                     motion.foot_velocity(leg, self.kinematics.foot(leg).centre.position);
                 ContactSlope::along(&foot_rate, &slopes[leg].velocity)
             });
             let mut rates = self.load_feet(&feet);
-            if let RateMotion::Rotation { pivot, bodies, .. } = motion {
+            if let Motion::Rotation { pivot, bodies, .. } = motion {
                 for b in bodies {
                     let body = &self.kinematics.bodies[b];
                     self.dynamics.forces[b] -=
@@ -478,11 +419,8 @@ impl LandingPlant {
                 X => rates.input_power += e.thrust_force.x + e.lateral_force,
                 Y => rates.input_power += e.thrust_force.y,
                 ROLL => {
-                    self.dynamics.torques[0] -= 2.0 * tip_slope;
-                    for leg in 0..2 {
-                        self.dynamics.torques[self.kinematics.body(leg, joints - 1)] += tip_slope;
-                    }
-                    rates.input_power += e.vehicle_torque + tip_slope * belt_rates;
+                    self.load_tip_moments(rate_slope);
+                    rates.input_power += e.vehicle_torque + rate_slope * belt_rates;
                 }
                 _ => {
                     rates.dissipation += 2.0 * self.chain.damping[self.joint_of(c)] * y[n + c];
@@ -497,24 +435,118 @@ impl LandingPlant {
         }
     }
 
-    /// What `q̇_c` moves at `y` (bodies at `y`).
-    fn rate_motion(&self, c: usize, y: &[f64]) -> RateMotion {
-        let n = self.layout.coordinates;
+    /// Column `turn.c` (`θ` or a joint angle) of `∂r/∂x` and the rate rows.
+    /// The rotation turns the bodies beyond its pivot `P` rigidly, so each
+    /// of their positions, velocities and accelerations relative to `P`
+    /// turns, `∂u_b/∂q_c = Ĩ (u_b − u_P)`:
+    ///
+    /// - the feet it turns move against the deck along `Ĩ (ρ_foot − P)`
+    ///   and `Ĩ (v_foot − v_P)` (their contacts' slopes);
+    /// - each d'Alembert force `−m_b A_b` changes by `−m_b Ĩ (A_b − A_P)`;
+    /// - `θ` turns the thrust, `∂F_T/∂θ = Ĩ F_T` (with its power
+    ///   `Ĩ F_T · v_C`), and steers the loop (`turn.tip_slope`, with the
+    ///   belts' power);
+    /// - the loads' projections turn: `−D_k` in row `c'`, `k` the more
+    ///   distal of `c` and `c'` on one chain (module documentation);
+    /// - a joint's spring: `−k_j` in its own row.
+    fn write_rotation_column(
+        &mut self,
+        jacobian: &mut [f64],
+        e: &Evaluation,
+        turn: RotationColumn,
+    ) {
+        let layout = self.layout;
+        let (n, d) = (layout.coordinates, layout.dimension());
+        let c = turn.c;
+        let motion = self.motion(c);
+        let feet = [0, 1].map(|foot_leg| match motion.pivot_turning(foot_leg) {
+            None => ContactSlope::default(),
+            Some(pivot) => {
+                let foot = self.kinematics.foot(foot_leg).centre;
+                let slopes = &turn.slopes[foot_leg];
+                let moved = rotate_quarter(foot.position - pivot.position);
+                let sped = rotate_quarter(foot.velocity - pivot.velocity);
+                ContactSlope::along(&moved, &slopes.position)
+                    + ContactSlope::along(&sped, &slopes.velocity)
+            }
+        });
+        let Motion::Rotation { pivot, bodies, leg } = motion else {
+            unreachable!("coordinate {c} is a rotation");
+        };
+        let mut rates = self.load_feet(&feet);
+        for b in bodies {
+            let body = &self.kinematics.bodies[b];
+            self.dynamics.forces[b] -=
+                body.mass * rotate_quarter(body.centre.acceleration - pivot.acceleration);
+        }
+        if c == ROLL {
+            let turned_thrust = rotate_quarter(e.thrust_force);
+            self.dynamics.forces[0] += turned_thrust;
+            self.load_tip_moments(turn.tip_slope);
+            rates.input_power +=
+                turned_thrust.dot(&pivot.velocity) + turn.tip_slope * turn.belt_rates;
+        }
+        self.write_assembled_column(jacobian, c, rates);
+        let joints = self.chain.joints();
+        let dot_moments = &self.linearization.dot_moments;
+        let row = |i: usize| (n + i) * d + c;
+        match leg {
+            None => {
+                jacobian[row(ROLL)] -= turn.roll_dot_moment;
+                for (turned, moments) in dot_moments.iter().enumerate() {
+                    for (k, moment) in moments.iter().enumerate() {
+                        jacobian[row(self.kinematics.coordinate(turned, k))] -= moment;
+                    }
+                }
+            }
+            Some(turned) => {
+                let j = self.joint_of(c);
+                let moments = &dot_moments[turned];
+                jacobian[row(ROLL)] -= moments[j];
+                for k in 0..joints {
+                    jacobian[row(self.kinematics.coordinate(turned, k))] -= moments[j.max(k)];
+                }
+                jacobian[row(c)] -= self.chain.stiffness[j];
+            }
+        }
+    }
+
+    /// `D_k = Σ_{b∈B_k} (ρ_b − P_k)·F_b` of every joint into the
+    /// linearization, from the body forces of the point's pass (suffix
+    /// sums from each foot in); returns `D_θ = Σ_b ρ_b·F_b`.
+    fn hold_dot_moments(&mut self) -> f64 {
+        let (bodies, forces) = (&self.kinematics.bodies, &self.dynamics.forces);
+        let dot_moment = |b: usize| bodies[b].centre.position.dot(&forces[b]);
+        let joints = self.chain.joints();
+        let mut total: f64 = (0..RIGID_BODIES).map(dot_moment).sum();
+        for (leg, moments) in self.linearization.dot_moments.iter_mut().enumerate() {
+            let first = self.kinematics.body(leg, 0);
+            let mut sum = dot_moment(first + joints);
+            let mut force = forces[first + joints];
+            for j in (0..joints).rev() {
+                sum += dot_moment(first + j);
+                force += forces[first + j];
+                moments[j] = sum - self.kinematics.joints[leg][j].position.dot(&force);
+            }
+            total += sum;
+        }
+        total
+    }
+
+    /// What `q_c` and `q̇_c` move (bodies at the point).
+    fn motion(&self, c: usize) -> Motion {
         match c {
-            X => RateMotion::Translation(Vector2::x()),
-            Y => RateMotion::Translation(Vector2::y()),
-            ROLL => RateMotion::Rotation {
-                pivot: Point {
-                    velocity: Vector2::new(y[n + X], y[n + Y]),
-                    ..Point::default()
-                },
+            X => Motion::Translation(Vector2::x()),
+            Y => Motion::Translation(Vector2::y()),
+            ROLL => Motion::Rotation {
+                pivot: self.kinematics.bodies[0].centre,
                 bodies: 0..self.kinematics.bodies.len(),
                 leg: None,
             },
             _ => {
                 let joints = self.chain.joints();
                 let (leg, j) = ((c - FUSELAGE_COORDINATES) / joints, self.joint_of(c));
-                RateMotion::Rotation {
+                Motion::Rotation {
                     pivot: self.kinematics.joints[leg][j],
                     bodies: self.kinematics.beyond(leg, j),
                     leg: Some(leg),
@@ -528,16 +560,33 @@ impl LandingPlant {
         (c - FUSELAGE_COORDINATES) % self.chain.joints()
     }
 
-    /// `∂M_i/∂θ̇` of the tip moments `M_i = -u/2`: the loop differenced
-    /// alone, increment `√ε max(|θ̇|, 1)` (zero while it is not engaged).
-    fn tip_moment_slope(&self, t: f64, y: &[f64], e: &Evaluation) -> f64 {
+    /// `∂M_i/∂θ` and `∂M_i/∂θ̇` of the tip moments `M_i = -u/2`: the loop
+    /// differenced alone in each, increments `√ε max(|·|, 1)` (zero while
+    /// it is not engaged).
+    fn tip_moment_slopes(&self, t: f64, y: &[f64], e: &Evaluation) -> [f64; 2] {
         let n = self.layout.coordinates;
-        let rate = y[n + ROLL];
-        let shifted = rate + ROOT_EPSILON * rate.abs().max(1.0);
-        let command = self
-            .controller
-            .command(&self.inputs, self.engaged_at, t, y[ROLL], shifted);
-        -(command.torque - e.levelling.torque) / (shifted - rate) / 2.0
+        let (roll, rate) = (y[ROLL], y[n + ROLL]);
+        let slope = |roll: f64, rate: f64, delta: f64| {
+            let command = self
+                .controller
+                .command(&self.inputs, self.engaged_at, t, roll, rate);
+            -(command.torque - e.levelling.torque) / delta / 2.0
+        };
+        let shifted_roll = roll + ROOT_EPSILON * roll.abs().max(1.0);
+        let shifted_rate = rate + ROOT_EPSILON * rate.abs().max(1.0);
+        [
+            slope(shifted_roll, rate, shifted_roll - roll),
+            slope(roll, shifted_rate, shifted_rate - rate),
+        ]
+    }
+
+    /// Adds tip moments `moment` on both legs' tips, against the fuselage.
+    fn load_tip_moments(&mut self, moment: f64) {
+        let joints = self.chain.joints();
+        self.dynamics.torques[0] -= 2.0 * moment;
+        for leg in 0..2 {
+            self.dynamics.torques[self.kinematics.body(leg, joints - 1)] += moment;
+        }
     }
 
     /// Clears the body loads and applies the feet's slopes `feet` to the

@@ -131,12 +131,6 @@ pub struct Evaluation {
     pub dissipation: f64,
     /// `Ė_in` \[W\].
     pub input_power: f64,
-    /// Right, left: the leg's share of `Ė_diss` (its joints' dampers and
-    /// its foot) and of `Ė_in` (its belt moment and its foot's deck power)
-    /// \[W\]; the rest of `Ė_in` is the fuselage's (thrust, lateral force,
-    /// vehicle torque).
-    pub leg_dissipation: [f64; 2],
-    pub leg_input_power: [f64; 2],
 }
 
 /// The plant: constants, the inputs and engage time in force, and scratch.
@@ -411,8 +405,6 @@ impl LandingPlant {
                 + vehicle_torque * qd[ROLL]
                 + leg_input_power[0]
                 + leg_input_power[1],
-            leg_dissipation,
-            leg_input_power,
         }
     }
 
