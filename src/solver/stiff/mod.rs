@@ -117,6 +117,10 @@
 //! against the foot's diameter instead of the leg length (`LandingPlant`'s
 //! tolerance factors; the bristles had set seven steps in ten): PRB 3R 491
 //! steps in 6.4 ms, uniform N = 3 / 5 / 10 / 20 in 6.2 / 9.7 / 22 / 67 ms.
+//! With every Jacobian column assembled (one residual pass a Jacobian),
+//! `M` factored in arrowhead order and `solver.maxStep` 0.2 s: PRB 3R 447
+//! steps in 4.9 ms, uniform N = 3 / 5 / 10 / 20 in 7.0 / 7.8 / 14.7 /
+//! 35.7 ms.
 //!
 //! # Use
 //!
