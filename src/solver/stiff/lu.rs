@@ -13,8 +13,6 @@
 //! `P A = L U`, `L` unit lower triangular stored below the diagonal, `U` on
 //! and above it, the interchange of step `k` in `pivots[k]`.
 
-use crate::dense::dot;
-
 /// `P A = L U` of an `n × n` matrix, row-major, in a buffer with room for
 /// up to `capacity × capacity`.
 #[derive(Clone, Debug)]
@@ -83,19 +81,17 @@ impl Lu {
             }
             self.pivots[k] = pivot_row;
             if pivot_row != k {
-                for j in 0..n {
-                    a.swap(k * n + j, pivot_row * n + j);
-                }
+                let (upper, lower) = a[..n * n].split_at_mut(pivot_row * n);
+                upper[k * n..(k + 1) * n].swap_with_slice(&mut lower[..n]);
             }
-            let inverse_pivot = 1.0 / a[k * n + k];
-            for i in k + 1..n {
-                let factor = a[i * n + k] * inverse_pivot;
-                a[i * n + k] = factor;
+            let (upper, lower) = a[..n * n].split_at_mut((k + 1) * n);
+            let row_k = &upper[k * n..];
+            let inverse_pivot = 1.0 / row_k[k];
+            for row_i in lower.chunks_exact_mut(n) {
+                let factor = row_i[k] * inverse_pivot;
+                row_i[k] = factor;
                 if factor != 0.0 {
-                    let (upper, lower) = a.split_at_mut(i * n);
-                    let row_k = &upper[k * n + k + 1..k * n + n];
-                    let row_i = &mut lower[k + 1..n];
-                    for (x, u) in row_i.iter_mut().zip(row_k) {
+                    for (x, u) in row_i[k + 1..].iter_mut().zip(&row_k[k + 1..]) {
                         *x -= factor * u;
                     }
                 }
@@ -108,16 +104,19 @@ impl Lu {
     pub(crate) fn solve(&self, b: &mut [f64]) {
         let n = self.n;
         let a = &self.factors;
-        for k in 0..n {
-            b.swap(k, self.pivots[k]);
+        let b = &mut b[..n];
+        for (k, &p) in self.pivots[..n].iter().enumerate() {
+            b.swap(k, p);
         }
-        for i in 0..n {
-            let row = &a[i * n..i * n + i];
-            b[i] -= dot(row, &b[..i]);
+        for (i, row) in a[..n * n].chunks_exact(n).enumerate() {
+            let (done, rest) = b.split_at_mut(i);
+            rest[0] -= row[..i].iter().zip(&*done).map(|(l, x)| l * x).sum::<f64>();
         }
-        for i in (0..n).rev() {
-            let row = &a[i * n + i + 1..i * n + n];
-            b[i] = (b[i] - dot(row, &b[i + 1..])) / a[i * n + i];
+        for (i, row) in a[..n * n].chunks_exact(n).enumerate().rev() {
+            let (head, done) = b.split_at_mut(i + 1);
+            let upper = &row[i + 1..];
+            head[i] =
+                (head[i] - upper.iter().zip(&*done).map(|(u, x)| u * x).sum::<f64>()) / row[i];
         }
     }
 }
