@@ -53,19 +53,20 @@
 //!   every joint; zero between the legs; `Ĩu × F = −u·F`): a symmetric
 //!   geometric stiffness, O(N) sums and O(N²) entries.
 //!
-//! Each column's body loads are projected as `Q` is, O(N). So a Jacobian
-//! takes one residual pass (the point's) and `4N + 8` projections (20 for
-//! PRB 3R, about a fifth of a pass each), where differencing `θ` and the
-//! joint angles took `N + 2` passes (5) and differencing every column
-//! `2N + 7` (13): on the default landing's 1-ms loop, assembling the
-//! rotations cut 7 % of the instructions. A plain
+//! The columns' body loads are projected as `Q` is, all `4N + 8` of them in
+//! one pass row by row over the columns ([`ColumnLoads`]). So a Jacobian
+//! takes one residual pass (the point's) and one projection, where
+//! differencing `θ` and the joint angles took `N + 2` passes (5 for
+//! PRB 3R) and differencing every column `2N + 7` (13): on the default
+//! landing's 1-ms loop, assembling the rotations cut 7 % of the
+//! instructions and projecting the columns together 5.5 % more. A plain
 //! forward-difference Jacobian evaluates the whole right-hand side
 //! (kinematics, `M`, its factorization, `Q`) once per column: O(n⁴) a
 //! Jacobian for `n = 3 + 2N` coordinates, against O(n³) here.
 
 use super::contact::{ContactSlope, ContactSlopes, Deck};
 use super::dynamics::Dynamics;
-use super::kinematics::{Point, FUSELAGE_COORDINATES, RIGID_BODIES, ROLL, X, Y};
+use super::kinematics::{Kinematics, Point, FUSELAGE_COORDINATES, RIGID_BODIES, ROLL, X, Y};
 use super::plant::{Evaluation, LandingError, LandingPlant};
 use crate::model::leg::rotate_quarter;
 use nalgebra::Vector2;
@@ -95,6 +96,8 @@ pub(super) struct Linearization {
     residual_known: bool,
     /// `D_k` of each leg's joints (module documentation), at the point.
     dot_moments: [Vec<f64>; 2],
+    /// The columns' body loads.
+    loads: ColumnLoads,
     /// The column of `∂r/∂t`, then of `∂a/∂t`.
     column: Vec<f64>,
 }
@@ -111,6 +114,7 @@ impl Linearization {
             residual: vec![0.0; coordinates],
             residual_known: false,
             dot_moments: [0, 1].map(|_| vec![0.0; joints]),
+            loads: ColumnLoads::new(RIGID_BODIES + 2 * (joints + 1), dimension),
             column: vec![0.0; coordinates],
         }
     }
@@ -289,14 +293,13 @@ impl Motion {
 }
 
 /// What a rotation column needs beyond the point: the coordinate, the
-/// feet's contact slopes, the tip moments' slope in `θ`, both belts' rates,
-/// and `D_θ`.
+/// feet's contact slopes, the tip moments' slope in `θ` and both belts'
+/// rates.
 struct RotationColumn<'a> {
     c: usize,
     slopes: &'a [ContactSlopes; 2],
     tip_slope: f64,
     belt_rates: f64,
-    roll_dot_moment: f64,
 }
 
 /// The rate rows of an assembled column `x`: `∂ż_R/∂x`, `∂ż_L/∂x`,
@@ -363,32 +366,36 @@ impl LandingPlant {
     ///   velocities the kinematics already hold. `x` and `y` rates turn
     ///   nothing.
     /// - **A rotation `q_c`** turns what is beyond its pivot
-    ///   ([`LandingPlant::write_rotation_column`]).
+    ///   ([`LandingPlant::load_rotation_column`]).
     ///
-    /// Each column's body loads are projected by the same
-    /// [`Dynamics::assemble_generalized_forces`] as `Q`: O(N) a column,
-    /// against a residual pass each (the contact's exponential, the
-    /// loop, the chains' walk). The contacts and the loop are differenced
-    /// alone, 5 contact evaluations a foot.
+    /// Each column's body loads go into [`ColumnLoads`], projected onto
+    /// the coordinates for all columns at once, O(N) a column, against a
+    /// residual pass each (the contact's exponential, the loop, the
+    /// chains' walk); the springs, dampers and the projections' own turn
+    /// follow. The contacts and the loop are differenced alone, 5 contact
+    /// evaluations a foot.
     fn write_assembled_columns(&mut self, t: f64, y: &[f64], jacobian: &mut [f64]) {
         let layout = self.layout;
-        let n = layout.coordinates;
+        let (n, d) = (layout.coordinates, layout.dimension());
         let e = *self.evaluation();
         let roll_dot_moment = self.hold_dot_moments();
         let slopes = [0, 1].map(|leg| self.contact_slopes(&e.deck, y, leg));
         let [roll_slope, rate_slope] = self.tip_moment_slopes(t, y, &e);
         // Both belts' rates: every joint rate, right leg then left.
         let belt_rates: f64 = y[n + FUSELAGE_COORDINATES..2 * n].iter().sum();
+        let mut loads = std::mem::take(&mut self.linearization.loads);
+        loads.clear();
         for column in [X, Y] {
             let feet = [0, 1].map(|leg| slopes[leg].position[column]);
-            let rates = self.load_feet(&feet);
-            self.write_assembled_column(jacobian, column, rates);
+            let rates = self.load_feet(&mut loads, column, &feet);
+            self.write_column_rates(jacobian, column, rates);
         }
         for leg in 0..2 {
             let mut feet = [ContactSlope::default(); 2];
             feet[leg] = slopes[leg].bristle;
-            let rates = self.load_feet(&feet);
-            self.write_assembled_column(jacobian, layout.bristle(leg), rates);
+            let column = layout.bristle(leg);
+            let rates = self.load_feet(&mut loads, column, &feet);
+            self.write_column_rates(jacobian, column, rates);
         }
         for c in ROLL..n {
             let turn = RotationColumn {
@@ -396,9 +403,8 @@ impl LandingPlant {
                 slopes: &slopes,
                 tip_slope: roll_slope,
                 belt_rates,
-                roll_dot_moment,
             };
-            self.write_rotation_column(jacobian, &e, turn);
+            self.load_rotation_column(&mut loads, jacobian, &e, turn);
         }
         for c in 0..n {
             let motion = self.motion(c);
@@ -407,19 +413,21 @@ impl LandingPlant {
                     motion.foot_velocity(leg, self.kinematics.foot(leg).centre.position);
                 ContactSlope::along(&foot_rate, &slopes[leg].velocity)
             });
-            let mut rates = self.load_feet(&feet);
+            let column = n + c;
+            let mut rates = self.load_feet(&mut loads, column, &feet);
             if let Motion::Rotation { pivot, bodies, .. } = motion {
                 for b in bodies {
                     let body = &self.kinematics.bodies[b];
-                    self.dynamics.forces[b] -=
-                        2.0 * body.mass * rotate_quarter(body.centre.velocity - pivot.velocity);
+                    let slope =
+                        -2.0 * body.mass * rotate_quarter(body.centre.velocity - pivot.velocity);
+                    loads.add_force(b, column, slope);
                 }
             }
             match c {
                 X => rates.input_power += e.thrust_force.x + e.lateral_force,
                 Y => rates.input_power += e.thrust_force.y,
                 ROLL => {
-                    self.load_tip_moments(rate_slope);
+                    self.load_tip_moments(&mut loads, column, rate_slope);
                     rates.input_power += e.vehicle_torque + rate_slope * belt_rates;
                 }
                 _ => {
@@ -427,15 +435,15 @@ impl LandingPlant {
                     rates.input_power += e.tip_moment;
                 }
             }
-            self.write_assembled_column(jacobian, n + c, rates);
-            if c >= FUSELAGE_COORDINATES {
-                jacobian[(n + c) * layout.dimension() + n + c] -=
-                    self.chain.damping[self.joint_of(c)];
-            }
+            self.write_column_rates(jacobian, column, rates);
         }
+        loads.project(&self.kinematics, &mut jacobian[n * d..2 * n * d]);
+        self.linearization.loads = loads;
+        self.add_springs_and_dampers(jacobian);
+        self.add_geometric_stiffness(jacobian, roll_dot_moment);
     }
 
-    /// Column `turn.c` (`θ` or a joint angle) of `∂r/∂x` and the rate rows.
+    /// The loads and rate rows of column `turn.c` (`θ` or a joint angle).
     /// The rotation turns the bodies beyond its pivot `P` rigidly, so each
     /// of their positions, velocities and accelerations relative to `P`
     /// turns, `∂u_b/∂q_c = Ĩ (u_b − u_P)`:
@@ -445,18 +453,18 @@ impl LandingPlant {
     /// - each d'Alembert force `−m_b A_b` changes by `−m_b Ĩ (A_b − A_P)`;
     /// - `θ` turns the thrust, `∂F_T/∂θ = Ĩ F_T` (with its power
     ///   `Ĩ F_T · v_C`), and steers the loop (`turn.tip_slope`, with the
-    ///   belts' power);
-    /// - the loads' projections turn: `−D_k` in row `c'`, `k` the more
-    ///   distal of `c` and `c'` on one chain (module documentation);
-    /// - a joint's spring: `−k_j` in its own row.
-    fn write_rotation_column(
-        &mut self,
+    ///   belts' power).
+    ///
+    /// The projections' own turn and the springs come after the
+    /// projection ([`Self::add_geometric_stiffness`],
+    /// [`Self::add_springs_and_dampers`]).
+    fn load_rotation_column(
+        &self,
+        loads: &mut ColumnLoads,
         jacobian: &mut [f64],
         e: &Evaluation,
         turn: RotationColumn,
     ) {
-        let layout = self.layout;
-        let (n, d) = (layout.coordinates, layout.dimension());
         let c = turn.c;
         let motion = self.motion(c);
         let feet = [0, 1].map(|foot_leg| match motion.pivot_turning(foot_leg) {
@@ -470,44 +478,57 @@ impl LandingPlant {
                     + ContactSlope::along(&sped, &slopes.velocity)
             }
         });
-        let Motion::Rotation { pivot, bodies, leg } = motion else {
+        let Motion::Rotation { pivot, bodies, .. } = motion else {
             unreachable!("coordinate {c} is a rotation");
         };
-        let mut rates = self.load_feet(&feet);
+        let mut rates = self.load_feet(loads, c, &feet);
         for b in bodies {
             let body = &self.kinematics.bodies[b];
-            self.dynamics.forces[b] -=
-                body.mass * rotate_quarter(body.centre.acceleration - pivot.acceleration);
+            let slope = -body.mass * rotate_quarter(body.centre.acceleration - pivot.acceleration);
+            loads.add_force(b, c, slope);
         }
         if c == ROLL {
             let turned_thrust = rotate_quarter(e.thrust_force);
-            self.dynamics.forces[0] += turned_thrust;
-            self.load_tip_moments(turn.tip_slope);
+            loads.add_force(0, c, turned_thrust);
+            self.load_tip_moments(loads, c, turn.tip_slope);
             rates.input_power +=
                 turned_thrust.dot(&pivot.velocity) + turn.tip_slope * turn.belt_rates;
         }
-        self.write_assembled_column(jacobian, c, rates);
+        self.write_column_rates(jacobian, c, rates);
+    }
+
+    /// The turn of the loads' projections (module documentation): in
+    /// column `c` (`θ` or a joint angle) and row `c'`, `−D_k` with `k` the
+    /// more distal of the two on one chain (`θ` is proximal to every
+    /// joint), zero between the legs; `roll_dot_moment` is `D_θ`.
+    fn add_geometric_stiffness(&self, jacobian: &mut [f64], roll_dot_moment: f64) {
+        let layout = self.layout;
+        let (n, d) = (layout.coordinates, layout.dimension());
         let joints = self.chain.joints();
-        let dot_moments = &self.linearization.dot_moments;
-        let row = |i: usize| (n + i) * d + c;
-        match leg {
-            None => {
-                jacobian[row(ROLL)] -= turn.roll_dot_moment;
-                for (turned, moments) in dot_moments.iter().enumerate() {
-                    for (k, moment) in moments.iter().enumerate() {
-                        jacobian[row(self.kinematics.coordinate(turned, k))] -= moment;
-                    }
-                }
-            }
-            Some(turned) => {
-                let j = self.joint_of(c);
-                let moments = &dot_moments[turned];
-                jacobian[row(ROLL)] -= moments[j];
+        let at = |row: usize, column: usize| (n + row) * d + column;
+        jacobian[at(ROLL, ROLL)] -= roll_dot_moment;
+        for (leg, moments) in self.linearization.dot_moments.iter().enumerate() {
+            for (j, moment) in moments.iter().enumerate() {
+                let c = self.kinematics.coordinate(leg, j);
+                jacobian[at(c, ROLL)] -= moment;
+                jacobian[at(ROLL, c)] -= moment;
                 for k in 0..joints {
-                    jacobian[row(self.kinematics.coordinate(turned, k))] -= moments[j.max(k)];
+                    jacobian[at(self.kinematics.coordinate(leg, k), c)] -= moments[j.max(k)];
                 }
-                jacobian[row(c)] -= self.chain.stiffness[j];
             }
+        }
+    }
+
+    /// The joints' springs `−k_j` in the angle columns and dampers `−d_j`
+    /// in the rate columns, each on its own row (`Q_c` holds
+    /// `−k_j q_c − d_j q̇_c`).
+    fn add_springs_and_dampers(&self, jacobian: &mut [f64]) {
+        let layout = self.layout;
+        let (n, d) = (layout.coordinates, layout.dimension());
+        for c in FUSELAGE_COORDINATES..n {
+            let j = self.joint_of(c);
+            jacobian[(n + c) * d + c] -= self.chain.stiffness[j];
+            jacobian[(n + c) * d + n + c] -= self.chain.damping[j];
         }
     }
 
@@ -580,24 +601,27 @@ impl LandingPlant {
         ]
     }
 
-    /// Adds tip moments `moment` on both legs' tips, against the fuselage.
-    fn load_tip_moments(&mut self, moment: f64) {
+    /// Adds tip moments `moment` on both legs' tips, against the fuselage,
+    /// to column `column`.
+    fn load_tip_moments(&self, loads: &mut ColumnLoads, column: usize, moment: f64) {
         let joints = self.chain.joints();
-        self.dynamics.torques[0] -= 2.0 * moment;
+        loads.add_torque(0, column, -2.0 * moment);
         for leg in 0..2 {
-            self.dynamics.torques[self.kinematics.body(leg, joints - 1)] += moment;
+            loads.add_torque(self.kinematics.body(leg, joints - 1), column, moment);
         }
     }
 
-    /// Clears the body loads and applies the feet's slopes `feet` to the
-    /// feet: the loads and the rates' slopes of a column, before the
-    /// column's own terms.
-    fn load_feet(&mut self, feet: &[ContactSlope; 2]) -> ColumnRates {
-        self.dynamics.forces.fill(Vector2::zeros());
-        self.dynamics.torques.fill(0.0);
+    /// Applies the feet's slopes `feet` to the feet in column `column`:
+    /// the column's loads and rates' slopes, before its own terms.
+    fn load_feet(
+        &self,
+        loads: &mut ColumnLoads,
+        column: usize,
+        feet: &[ContactSlope; 2],
+    ) -> ColumnRates {
         let joints = self.chain.joints();
         for (leg, slope) in feet.iter().enumerate() {
-            self.dynamics.forces[self.kinematics.body(leg, joints)] = slope.force;
+            loads.add_force(self.kinematics.body(leg, joints), column, slope.force);
         }
         ColumnRates {
             bristle_rates: feet.map(|f| f.bristle_rate),
@@ -606,19 +630,118 @@ impl LandingPlant {
         }
     }
 
-    /// Projects the body loads onto the coordinates (the rows of `∂r/∂x`)
-    /// and writes them, with the rates' slopes, as column `j`.
-    fn write_assembled_column(&mut self, jacobian: &mut [f64], j: usize, rates: ColumnRates) {
+    /// Writes the rates' slopes of column `j` (the rows of `ż`, `Ė`).
+    fn write_column_rates(&self, jacobian: &mut [f64], j: usize, rates: ColumnRates) {
         let layout = self.layout;
-        let (n, d) = (layout.coordinates, layout.dimension());
-        self.dynamics.assemble_generalized_forces(&self.kinematics);
-        for (i, value) in self.dynamics.generalized.iter().enumerate() {
-            jacobian[(n + i) * d + j] = *value;
-        }
+        let d = layout.dimension();
         for leg in 0..2 {
             jacobian[layout.bristle(leg) * d + j] = rates.bristle_rates[leg];
         }
         jacobian[layout.dissipated() * d + j] = rates.dissipation;
         jacobian[layout.input() * d + j] = rates.input_power;
+    }
+}
+
+/// The body loads of every column of `∂r/∂x` at once, body-major (`width`
+/// columns a body, forces split by axis), projected onto the coordinates
+/// in one pass as [`Dynamics::assemble_generalized_forces`] projects one
+/// set: `Q_x = Σ F_x`, `Q_y = Σ F_y`, `Q_θ = Σ (τ + ρ × F)`, and for each
+/// joint the set beyond it, `M̄ − P × F̄`. Row by row over the columns,
+/// the projection of all `2n + 2` columns costs about what a few
+/// single-column projections did (5.5 % of the default landing's
+/// instructions saved), and the columns need no clearing of their own.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ColumnLoads {
+    width: usize,
+    force_x: Vec<f64>,
+    force_y: Vec<f64>,
+    torque: Vec<f64>,
+    /// `F̄_x`, `F̄_y`, `M̄` of a leg's set, a row each.
+    set: [Vec<f64>; 3],
+}
+
+impl ColumnLoads {
+    /// Room for `bodies` bodies and `width` columns.
+    pub(super) fn new(bodies: usize, width: usize) -> Self {
+        ColumnLoads {
+            width,
+            force_x: vec![0.0; bodies * width],
+            force_y: vec![0.0; bodies * width],
+            torque: vec![0.0; bodies * width],
+            set: [0, 1, 2].map(|_| vec![0.0; width]),
+        }
+    }
+
+    fn clear(&mut self) {
+        self.force_x.fill(0.0);
+        self.force_y.fill(0.0);
+        self.torque.fill(0.0);
+    }
+
+    fn add_force(&mut self, body: usize, column: usize, force: Vector2<f64>) {
+        let k = body * self.width + column;
+        self.force_x[k] += force.x;
+        self.force_y[k] += force.y;
+    }
+
+    fn add_torque(&mut self, body: usize, column: usize, torque: f64) {
+        self.torque[body * self.width + column] += torque;
+    }
+
+    /// `Q` of every column into `rows` (the `n` acceleration rows of the
+    /// Jacobian, `width` wide), from the bodies of `kinematics`.
+    fn project(&mut self, kinematics: &Kinematics, rows: &mut [f64]) {
+        let w = self.width;
+        let joints = kinematics.joint_count();
+        debug_assert_eq!(self.force_x.len(), kinematics.bodies.len() * w);
+        let (fuselage_rows, joint_rows) = rows.split_at_mut(FUSELAGE_COORDINATES * w);
+        fuselage_rows.fill(0.0);
+        let (row_x, rest) = fuselage_rows.split_at_mut(w);
+        let (row_y, row_roll) = rest.split_at_mut(w);
+        let (force_x, force_y, torque) = (&self.force_x, &self.force_y, &self.torque);
+        // Adds body `b`'s loads to a set's force and moment (about `C`).
+        let add = |b: usize, sx: &mut [f64], sy: &mut [f64], sm: &mut [f64]| {
+            let rho = kinematics.bodies[b].centre.position;
+            let span = b * w..(b + 1) * w;
+            let loads = force_x[span.clone()]
+                .iter()
+                .zip(&force_y[span.clone()])
+                .zip(&torque[span]);
+            for ((((fx, fy), tau), (x, y)), m) in
+                loads.zip(sx.iter_mut().zip(sy.iter_mut())).zip(sm)
+            {
+                *x += fx;
+                *y += fy;
+                *m += tau + rho.x * fy - rho.y * fx;
+            }
+        };
+        for b in 0..RIGID_BODIES {
+            add(b, row_x, row_y, row_roll);
+        }
+        let [set_x, set_y, set_m] = &mut self.set;
+        for leg in 0..2 {
+            set_x.fill(0.0);
+            set_y.fill(0.0);
+            set_m.fill(0.0);
+            let first = kinematics.body(leg, 0);
+            add(first + joints, set_x, set_y, set_m);
+            for j in (0..joints).rev() {
+                add(first + j, set_x, set_y, set_m);
+                let pivot = kinematics.joints[leg][j].position;
+                let row = &mut joint_rows[(leg * joints + j) * w..][..w];
+                for (((q, x), y), m) in row.iter_mut().zip(&*set_x).zip(&*set_y).zip(&*set_m) {
+                    *q = m - (pivot.x * y - pivot.y * x);
+                }
+            }
+            for (total, set) in [
+                (&mut *row_x, &*set_x),
+                (&mut *row_y, &*set_y),
+                (&mut *row_roll, &*set_m),
+            ] {
+                for (t, s) in total.iter_mut().zip(set) {
+                    *t += s;
+                }
+            }
+        }
     }
 }
