@@ -507,8 +507,8 @@ fn jacobian_and_time_derivative_agree_with_central_differences() {
                 plant.rhs(t, &y, &mut f).unwrap();
                 let mut analytic = vec![0.0; n * n];
                 assert!(plant.jacobian(t, &y, &mut analytic).unwrap());
-                // Again at the same point (its residual known, the bodies
-                // moved by the differences): the same, bit for bit.
+                // Again at the same point (its residual known, so the
+                // point's pass runs again): the same, bit for bit.
                 let mut again = vec![0.0; n * n];
                 assert!(plant.jacobian(t, &y, &mut again).unwrap());
                 assert_eq!(analytic, again, "a second Jacobian at the same point");

@@ -103,8 +103,9 @@ pub(super) struct Linearization {
 }
 
 impl Linearization {
-    /// Buffers for `coordinates` coordinates and `dimension` states.
-    pub(super) fn new(coordinates: usize, dimension: usize) -> Self {
+    /// Buffers for `coordinates` coordinates, `dimension` states and
+    /// `bodies` bodies.
+    pub(super) fn new(coordinates: usize, dimension: usize, bodies: usize) -> Self {
         let joints = (coordinates - FUSELAGE_COORDINATES) / 2;
         Linearization {
             time: None,
@@ -114,7 +115,7 @@ impl Linearization {
             residual: vec![0.0; coordinates],
             residual_known: false,
             dot_moments: [0, 1].map(|_| vec![0.0; joints]),
-            loads: ColumnLoads::new(RIGID_BODIES + 2 * (joints + 1), dimension),
+            loads: ColumnLoads::new(bodies, dimension),
             column: vec![0.0; coordinates],
         }
     }
@@ -304,7 +305,7 @@ struct RotationColumn<'a> {
 
 /// The rate rows of an assembled column `x`: `∂ż_R/∂x`, `∂ż_L/∂x`,
 /// `∂Ė_diss/∂x`, `∂Ė_in/∂x` (its loads on the bodies are in
-/// `Dynamics::forces` and `torques`).
+/// [`ColumnLoads`]).
 struct ColumnRates {
     bristle_rates: [f64; 2],
     dissipation: f64,

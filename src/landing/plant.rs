@@ -199,7 +199,11 @@ impl LandingPlant {
             params: *params,
             total_mass: params.fuselage.mass + 2.0 * (section.mass() + params.foot.mass),
             layout,
-            linearization: Linearization::new(layout.coordinates, layout.dimension()),
+            linearization: Linearization::new(
+                layout.coordinates,
+                layout.dimension(),
+                kinematics.bodies.len(),
+            ),
             section,
             controller,
             inputs: LandingInputs::default(),
